@@ -1,0 +1,83 @@
+//! The `ptzcov` command line. Exit codes: 0 success, 1 an output could not be written, 2 bad
+//! input (the scenario or the command line); every error goes to stderr, one line per problem,
+//! and nothing goes to stdout.
+
+pub mod eval;
+
+use clap::{Parser, Subcommand};
+use std::io::Write;
+
+/// Exit code for bad input: an invalid scenario or command line (clap uses it too).
+pub const EXIT_BAD_INPUT: i32 = 2;
+/// Exit code when an output file or stdout could not be written.
+pub const EXIT_OUTPUT_FAILED: i32 = 1;
+
+/// ptzcov: exact geometry for the coverage control law of PTZ-camera swarms under positional
+/// uncertainty.
+#[derive(Debug, Parser)]
+#[command(name = "ptzcov", version)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Evaluate the model at a scenario's agent states: each agent's quality f_i, sensing
+    /// ellipse and guaranteed region.
+    Eval(eval::EvalArgs),
+}
+
+/// A failed command: its exit code and its messages, one line each.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Failure {
+    /// The exit code.
+    pub code: i32,
+    /// One message per problem, without the `error: ` prefix.
+    pub messages: Vec<String>,
+}
+
+impl Failure {
+    /// A bad-input failure with these messages.
+    pub fn bad_input(messages: Vec<String>) -> Self {
+        Failure {
+            code: EXIT_BAD_INPUT,
+            messages,
+        }
+    }
+
+    /// An output failure with one message.
+    pub fn output(message: String) -> Self {
+        Failure {
+            code: EXIT_OUTPUT_FAILED,
+            messages: vec![message],
+        }
+    }
+}
+
+/// Runs the command line of this process and returns the exit code.
+pub fn run() -> i32 {
+    let cli = match Cli::try_parse() {
+        Ok(cli) => cli,
+        Err(e) => {
+            // --help and --version land here too, with exit code 0.
+            let _ = e.print();
+            return e.exit_code();
+        }
+    };
+    let result = match &cli.command {
+        Command::Eval(args) => eval::run(args),
+    };
+    match result {
+        Ok(()) => 0,
+        Err(failure) => {
+            let mut stderr = std::io::stderr().lock();
+            for m in &failure.messages {
+                let _ = writeln!(stderr, "error: {m}");
+            }
+            failure.code
+        }
+    }
+}

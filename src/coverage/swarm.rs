@@ -1,0 +1,93 @@
+//! A swarm on Ω: agents with states and limits, the camera mode, quality and density.
+
+use super::camera::{AgentLimits, AgentState, CameraMode, Footprint};
+use super::density::{Density, Uniform};
+use super::quality::{PaperQuality, QualityFunction};
+use super::region::Region;
+use crate::kernel::Ellipse;
+use std::sync::Arc;
+
+/// One agent: its state and its limits (with its uncertainty radius r).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Agent {
+    /// State X_i.
+    pub state: AgentState,
+    /// Limits and uncertainty radius.
+    pub limits: AgentLimits,
+}
+
+impl Agent {
+    /// The sensing ellipse, eqs. (2)–(6).
+    pub fn footprint(&self) -> Footprint {
+        Footprint::of(&self.state)
+    }
+
+    /// The guaranteed sensed region, eq. (9); `None` when empty.
+    pub fn guaranteed_ellipse(&self) -> Option<Ellipse> {
+        self.footprint().guaranteed_ellipse(self.limits.r)
+    }
+}
+
+/// The whole problem: Ω, the agents, how their cameras move, the quality f and the density φ.
+///
+/// ```
+/// use ptzcov::coverage::{Agent, AgentLimits, AgentState, CameraMode, Region, Swarm};
+/// let omega = Region::new(vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]]).unwrap();
+/// let limits = AgentLimits { z_min: 0.3, z_max: 2.0, h_max: 0.8, delta_min: 0.2, delta_max: 0.6, r: 0.05 };
+/// let state = AgentState { x: 1.0, y: 1.0, z: 1.0, theta: 0.0, h: 0.1, delta: 0.4 };
+/// let swarm = Swarm::new(omega, vec![Agent { state, limits }], CameraMode::Ptz);
+/// assert!(swarm.quality(0) > 0.0 && swarm.quality(0) < 1.0);
+/// ```
+#[derive(Clone)]
+pub struct Swarm {
+    /// Ω.
+    pub region: Region,
+    /// Agents in input order.
+    pub agents: Vec<Agent>,
+    /// Camera mode shared by all agents.
+    pub camera: CameraMode,
+    /// Quality function f (eq. 12 by default).
+    pub quality_fn: Arc<dyn QualityFunction>,
+    /// Density φ (φ = 1 by default).
+    pub density: Arc<dyn Density>,
+}
+
+impl std::fmt::Debug for Swarm {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Swarm")
+            .field("region", &self.region)
+            .field("agents", &self.agents)
+            .field("camera", &self.camera)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Swarm {
+    /// A swarm with the paper's quality and φ = 1.
+    pub fn new(region: Region, agents: Vec<Agent>, camera: CameraMode) -> Self {
+        Swarm {
+            region,
+            agents,
+            camera,
+            quality_fn: Arc::new(PaperQuality),
+            density: Arc::new(Uniform),
+        }
+    }
+
+    /// f_i of agent `i`.
+    pub fn quality(&self, i: usize) -> f64 {
+        let a = &self.agents[i];
+        self.quality_fn.quality(&a.state, &a.limits)
+    }
+
+    /// (∂f_i/∂z, ∂f_i/∂h, ∂f_i/∂δ) of agent `i`.
+    pub fn quality_gradient(&self, i: usize) -> [f64; 3] {
+        let a = &self.agents[i];
+        self.quality_fn.gradient(&a.state, &a.limits)
+    }
+
+    /// The guaranteed ellipses, `None` where empty.
+    pub fn guaranteed_ellipses(&self) -> Vec<Option<Ellipse>> {
+        self.agents.iter().map(Agent::guaranteed_ellipse).collect()
+    }
+}

@@ -1,0 +1,218 @@
+//! The two curve kinds the kernel decides predicates on: ellipses given as an affine image of the
+//! unit circle, and segments (edges of Ω). Every `f64` stored here is read as the exact rational it
+//! denotes, so the floating-point filter and the exact layer see the same curve.
+
+use std::fmt;
+
+/// Why a curve could not be built.
+#[derive(Debug, Clone, PartialEq)]
+pub enum CurveError {
+    /// An entry is NaN or infinite.
+    NonFinite,
+    /// The matrix is singular or reverses orientation (exact sign of its determinant ≤ 0).
+    NotPositivelyOriented,
+    /// The two end points of a segment coincide.
+    DegenerateSegment,
+}
+
+impl fmt::Display for CurveError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            CurveError::NonFinite => write!(f, "a coordinate is not a finite number"),
+            CurveError::NotPositivelyOriented => {
+                write!(
+                    f,
+                    "the ellipse matrix has determinant ≤ 0 (degenerate or reflected)"
+                )
+            }
+            CurveError::DegenerateSegment => write!(f, "the segment's end points coincide"),
+        }
+    }
+}
+
+impl std::error::Error for CurveError {}
+
+/// An ellipse `E = { c + M·(cos φ, sin φ) : φ ∈ (−π, π] }` with `det M > 0`, so increasing φ runs
+/// counter-clockwise and the interior lies to the left.
+///
+/// The kernel parametrises it rationally by `t = tan(φ/2)`:
+/// `p(t) = c + M·((1 − t²)/(1 + t²), 2t/(1 + t²))`, with `t = ∞` the point `c − M·e₁` (φ = π).
+///
+/// ```
+/// use ptzcov::kernel::Ellipse;
+/// let e = Ellipse::new([1.0, 2.0], [[2.0, 0.0], [0.0, 1.0]]).unwrap();
+/// let p = e.point(0.0);
+/// assert_eq!(p, [3.0, 2.0]);
+/// assert!((e.area() - 2.0 * std::f64::consts::PI).abs() < 1e-15);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ellipse {
+    c: [f64; 2],
+    m: [[f64; 2]; 2],
+}
+
+impl Ellipse {
+    /// An ellipse from its centre `c` and the row-major matrix `m` (columns are the images of the
+    /// unit vectors). Fails unless every entry is finite and `det m > 0` exactly.
+    pub fn new(c: [f64; 2], m: [[f64; 2]; 2]) -> Result<Self, CurveError> {
+        if !c.iter().chain(m.iter().flatten()).all(|v| v.is_finite()) {
+            return Err(CurveError::NonFinite);
+        }
+        // Exact sign of m11·m22 − m21·m12 (robust's orient2d is exact for f64 input).
+        let det = robust::orient2d(
+            robust::Coord { x: 0.0, y: 0.0 },
+            robust::Coord {
+                x: m[0][0],
+                y: m[1][0],
+            },
+            robust::Coord {
+                x: m[0][1],
+                y: m[1][1],
+            },
+        );
+        if det <= 0.0 {
+            return Err(CurveError::NotPositivelyOriented);
+        }
+        Ok(Ellipse { c, m })
+    }
+
+    /// The ellipse with centre `c`, semi-axes `a` (along direction `theta`) and `b`.
+    ///
+    /// ```
+    /// use ptzcov::kernel::Ellipse;
+    /// let e = Ellipse::from_axes([0.0, 0.0], 2.0, 1.0, 0.0).unwrap();
+    /// assert_eq!(e.matrix(), [[2.0, -0.0], [0.0, 1.0]]);
+    /// ```
+    pub fn from_axes(c: [f64; 2], a: f64, b: f64, theta: f64) -> Result<Self, CurveError> {
+        let (s, co) = theta.sin_cos();
+        Ellipse::new(c, [[a * co, -b * s], [a * s, b * co]])
+    }
+
+    /// The centre `c`.
+    pub fn center(&self) -> [f64; 2] {
+        self.c
+    }
+
+    /// The row-major matrix `M`.
+    pub fn matrix(&self) -> [[f64; 2]; 2] {
+        self.m
+    }
+
+    /// `det M` in floating point (the exact value is positive).
+    pub fn det(&self) -> f64 {
+        self.m[0][0] * self.m[1][1] - self.m[0][1] * self.m[1][0]
+    }
+
+    /// The point at angle parameter φ, in floating point.
+    pub fn point(&self, phi: f64) -> [f64; 2] {
+        let (s, co) = phi.sin_cos();
+        [
+            self.c[0] + self.m[0][0] * co + self.m[0][1] * s,
+            self.c[1] + self.m[1][0] * co + self.m[1][1] * s,
+        ]
+    }
+
+    /// The area π·det M.
+    pub fn area(&self) -> f64 {
+        std::f64::consts::PI * self.det()
+    }
+
+    /// Half-widths of the axis-aligned bounding box, `(√(m11² + m12²), √(m21² + m22²))`, enlarged
+    /// so that they bound the exact values from above.
+    pub fn half_extent(&self) -> [f64; 2] {
+        let grow = 1.0 + 8.0 * f64::EPSILON;
+        [
+            self.m[0][0].hypot(self.m[0][1]) * grow,
+            self.m[1][0].hypot(self.m[1][1]) * grow,
+        ]
+    }
+
+    /// Conservative bounding box `[xmin, ymin, xmax, ymax]`: it contains the exact ellipse.
+    pub fn bbox(&self) -> [f64; 4] {
+        let [hx, hy] = self.half_extent();
+        let pad = |v: f64| v.abs() * 4.0 * f64::EPSILON + f64::MIN_POSITIVE;
+        [
+            self.c[0] - hx - pad(self.c[0]),
+            self.c[1] - hy - pad(self.c[1]),
+            self.c[0] + hx + pad(self.c[0]),
+            self.c[1] + hy + pad(self.c[1]),
+        ]
+    }
+}
+
+/// A closed segment from `p` to `q`, parametrised by `s ∈ [0, 1]` as `p + s·(q − p)`. Its left side
+/// (looking from `p` to `q`) is its interior side: Ω's edges are stored counter-clockwise.
+///
+/// ```
+/// use ptzcov::kernel::Segment;
+/// let s = Segment::new([0.0, 0.0], [2.0, 0.0]).unwrap();
+/// assert_eq!(s.point(0.5), [1.0, 0.0]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Segment {
+    p: [f64; 2],
+    q: [f64; 2],
+}
+
+impl Segment {
+    /// A segment between two distinct finite points.
+    pub fn new(p: [f64; 2], q: [f64; 2]) -> Result<Self, CurveError> {
+        if !p.iter().chain(q.iter()).all(|v| v.is_finite()) {
+            return Err(CurveError::NonFinite);
+        }
+        if p == q {
+            return Err(CurveError::DegenerateSegment);
+        }
+        Ok(Segment { p, q })
+    }
+
+    /// The start point (s = 0).
+    pub fn start(&self) -> [f64; 2] {
+        self.p
+    }
+
+    /// The end point (s = 1).
+    pub fn end(&self) -> [f64; 2] {
+        self.q
+    }
+
+    /// The point at parameter `s`, in floating point (exactly the end points at 0 and 1).
+    pub fn point(&self, s: f64) -> [f64; 2] {
+        if s == 1.0 {
+            return self.q;
+        }
+        [
+            self.p[0] + s * (self.q[0] - self.p[0]),
+            self.p[1] + s * (self.q[1] - self.p[1]),
+        ]
+    }
+
+    /// Conservative bounding box `[xmin, ymin, xmax, ymax]` (exact: the end points are exact).
+    pub fn bbox(&self) -> [f64; 4] {
+        [
+            self.p[0].min(self.q[0]),
+            self.p[1].min(self.q[1]),
+            self.p[0].max(self.q[0]),
+            self.p[1].max(self.q[1]),
+        ]
+    }
+}
+
+/// Either curve kind, as the arrangement stores them.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Curve {
+    /// A guaranteed sensing ellipse (or any ellipse).
+    Ellipse(Ellipse),
+    /// An edge of Ω.
+    Segment(Segment),
+}
+
+impl Curve {
+    /// Conservative bounding box `[xmin, ymin, xmax, ymax]`.
+    pub fn bbox(&self) -> [f64; 4] {
+        match self {
+            Curve::Ellipse(e) => e.bbox(),
+            Curve::Segment(s) => s.bbox(),
+        }
+    }
+}

@@ -1,0 +1,319 @@
+//! Scenario files: one schema, written in JSON or TOML, angles in radians.
+//!
+//! [`ScenarioFile`] is the file as plain data; [`ScenarioFile::validate`] checks every field,
+//! reports every problem with its field path, and builds a [`Scenario`]. Parse errors carry the
+//! field path and the line and column.
+//!
+//! ```
+//! use ptzcov::scenario::ScenarioFile;
+//! let text = r#"{
+//!   "region": [[0, 0], [2, 0], [2, 2], [0, 2]],
+//!   "agents": [{"x": 1, "y": 1, "z": 1, "theta": 0, "h": 0.1, "delta": 0.4, "r": 0.05,
+//!               "z_min": 0.3, "z_max": 2, "h_max": 0.8, "delta_min": 0.2, "delta_max": 0.6}]
+//! }"#;
+//! let scenario = ScenarioFile::from_json(text).unwrap().validate().unwrap();
+//! assert_eq!(scenario.swarm.agents.len(), 1);
+//! assert_eq!(scenario.simulation.dt, 0.1); // the default
+//! ```
+
+mod error;
+mod text;
+mod validate;
+
+use crate::coverage::{AgentLimits, AgentState, CameraMode};
+use serde::{Deserialize, Serialize};
+
+pub use error::{Problem, ScenarioError};
+pub use validate::Scenario;
+
+/// A scenario file as written, before validation. Unknown fields are rejected, so typos are
+/// reported rather than ignored.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioFile {
+    /// Free text, e.g. how the file was made.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub description: Option<String>,
+    /// Vertices `[x, y]` of the convex region Ω, in either orientation.
+    #[serde(deserialize_with = "text::pairs")]
+    pub region: Vec<[f64; 2]>,
+    /// `"ptz"` (default) or `"downward"`.
+    #[serde(default, with = "CameraModeDef")]
+    pub camera: CameraMode,
+    /// The density φ; default `{"kind": "uniform"}`.
+    #[serde(default)]
+    pub density: DensitySpec,
+    /// Time step, horizon, gains and tolerance of the simulator.
+    #[serde(default)]
+    pub simulation: SimulationSettings,
+    /// The agents, in order; may be empty.
+    pub agents: Vec<AgentSpec>,
+}
+
+/// The file's spelling of [`CameraMode`].
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "CameraMode", rename_all = "lowercase")]
+enum CameraModeDef {
+    Ptz,
+    Downward,
+}
+
+/// One agent: its state X_i = (x, y, z, θ, h, δ), its limits and its uncertainty radius r.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct AgentSpec {
+    /// Ground position, x.
+    pub x: f64,
+    /// Ground position, y.
+    pub y: f64,
+    /// Altitude z, in [z_min, z_max].
+    pub z: f64,
+    /// Pan θ (any value).
+    pub theta: f64,
+    /// Tilt h, |h| < h_max.
+    pub h: f64,
+    /// Half view angle δ, in [delta_min, delta_max].
+    pub delta: f64,
+    /// Positioning uncertainty radius r ≥ 0 (eq. 7).
+    pub r: f64,
+    /// Lowest altitude, > 0.
+    pub z_min: f64,
+    /// Highest altitude, ≥ z_min.
+    pub z_max: f64,
+    /// Tilt bound, 0 < h_max ≤ π/2 − delta_max.
+    pub h_max: f64,
+    /// Smallest half view angle, > 0.
+    pub delta_min: f64,
+    /// Largest half view angle, delta_min ≤ delta_max < π/2.
+    pub delta_max: f64,
+}
+
+impl AgentSpec {
+    /// The state X_i.
+    pub fn state(&self) -> AgentState {
+        AgentState {
+            x: self.x,
+            y: self.y,
+            z: self.z,
+            theta: self.theta,
+            h: self.h,
+            delta: self.delta,
+        }
+    }
+
+    /// The limits and r.
+    pub fn limits(&self) -> AgentLimits {
+        AgentLimits {
+            z_min: self.z_min,
+            z_max: self.z_max,
+            h_max: self.h_max,
+            delta_min: self.delta_min,
+            delta_max: self.delta_max,
+            r: self.r,
+        }
+    }
+
+    /// This agent with its state replaced by `s` (limits unchanged).
+    pub fn with_state(self, s: &AgentState) -> Self {
+        AgentSpec {
+            x: s.x,
+            y: s.y,
+            z: s.z,
+            theta: s.theta,
+            h: s.h,
+            delta: s.delta,
+            ..self
+        }
+    }
+}
+
+/// Which density the file asks for.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DensityKind {
+    /// φ ≡ 1, the paper's choice.
+    #[default]
+    Uniform,
+    /// φ = base + Σ Gaussian bumps.
+    GaussianMixture,
+}
+
+/// The density φ: `{"kind": "uniform"}` or
+/// `{"kind": "gaussian_mixture", "base": 0.1, "components": [...]}`.
+///
+/// A flat record rather than a tagged enum, so that parse errors inside `components` keep their
+/// path; validation rejects `base` and `components` for `"uniform"`.
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DensitySpec {
+    /// The kind.
+    pub kind: DensityKind,
+    /// Constant floor of a Gaussian mixture, ≥ 0; absent means 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub base: Option<f64>,
+    /// The bumps of a Gaussian mixture.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub components: Vec<DensityComponent>,
+}
+
+/// One bump `weight · exp(−(x − μx)²/(2σx²) − (y − μy)²/(2σy²))`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DensityComponent {
+    /// Peak height, ≥ 0.
+    pub weight: f64,
+    /// Mean (μx, μy).
+    #[serde(deserialize_with = "text::pair")]
+    pub mean: [f64; 2],
+    /// Standard deviations (σx, σy), both > 0.
+    #[serde(deserialize_with = "text::pair")]
+    pub sigma: [f64; 2],
+}
+
+/// Simulator settings; every field is optional, with the defaults dt = 0.1 s, t_final = 30 s,
+/// all gains 1 and tolerance 1e-6.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct SimulationSettings {
+    /// Time step in seconds, > 0.
+    pub dt: f64,
+    /// Simulated time in seconds, ≥ 0.
+    pub t_final: f64,
+    /// The gains K of the control law.
+    pub gains: Gains,
+    /// Convergence tolerance of the simulator, ≥ 0.
+    pub tolerance: f64,
+}
+
+impl Default for SimulationSettings {
+    fn default() -> Self {
+        SimulationSettings {
+            dt: 0.1,
+            t_final: 30.0,
+            gains: Gains::default(),
+            tolerance: 1e-6,
+        }
+    }
+}
+
+/// The gains K_{i,q}, K_{i,z}, K_{i,θ}, K_{i,h}, K_{i,δ} of the control law (eqs. 18–22), shared by
+/// all agents; each ≥ 0 and 1 when absent.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(default, deny_unknown_fields)]
+pub struct Gains {
+    /// K_{i,q}, for the ground position.
+    pub q: f64,
+    /// K_{i,z}, for the altitude.
+    pub z: f64,
+    /// K_{i,θ}, for the pan.
+    pub theta: f64,
+    /// K_{i,h}, for the tilt.
+    pub h: f64,
+    /// K_{i,δ}, for the zoom.
+    pub delta: f64,
+}
+
+impl Default for Gains {
+    fn default() -> Self {
+        Gains {
+            q: 1.0,
+            z: 1.0,
+            theta: 1.0,
+            h: 1.0,
+            delta: 1.0,
+        }
+    }
+}
+
+impl ScenarioFile {
+    /// This file with the agents' states replaced by `states` (one per agent, in order), e.g. to
+    /// write the final states of a simulation as a scenario that loads again.
+    pub fn with_states(&self, states: &[AgentState]) -> Result<Self, ScenarioError> {
+        if states.len() != self.agents.len() {
+            let message = format!(
+                "{} states given for {} agents",
+                states.len(),
+                self.agents.len()
+            );
+            return Err(Problem::new("agents", message).into());
+        }
+        let agents = self
+            .agents
+            .iter()
+            .zip(states)
+            .map(|(a, s)| a.with_state(s))
+            .collect();
+        Ok(ScenarioFile {
+            agents,
+            ..self.clone()
+        })
+    }
+
+    /// Every number in the file with its field path, in file order.
+    fn numbers(&self) -> Vec<(String, f64)> {
+        let mut out = Vec::new();
+        for (i, v) in self.region.iter().enumerate() {
+            out.push((format!("region[{i}][0]"), v[0]));
+            out.push((format!("region[{i}][1]"), v[1]));
+        }
+        let d = &self.density;
+        if let Some(base) = d.base {
+            out.push(("density.base".into(), base));
+        }
+        for (k, c) in d.components.iter().enumerate() {
+            let p = format!("density.components[{k}]");
+            out.push((format!("{p}.weight"), c.weight));
+            for (name, pair) in [("mean", c.mean), ("sigma", c.sigma)] {
+                out.push((format!("{p}.{name}[0]"), pair[0]));
+                out.push((format!("{p}.{name}[1]"), pair[1]));
+            }
+        }
+        let (s, g) = (&self.simulation, &self.simulation.gains);
+        let simulation = [
+            ("dt", s.dt),
+            ("t_final", s.t_final),
+            ("gains.q", g.q),
+            ("gains.z", g.z),
+            ("gains.theta", g.theta),
+            ("gains.h", g.h),
+            ("gains.delta", g.delta),
+            ("tolerance", s.tolerance),
+        ];
+        for (name, v) in simulation {
+            out.push((format!("simulation.{name}"), v));
+        }
+        for (i, a) in self.agents.iter().enumerate() {
+            for (name, v) in agent_fields(a) {
+                out.push((format!("agents[{i}].{name}"), v));
+            }
+        }
+        out
+    }
+
+    /// One problem per number that is NaN or infinite.
+    fn non_finite(&self) -> Vec<Problem> {
+        self.numbers()
+            .into_iter()
+            .filter(|(_, v)| !v.is_finite())
+            .map(|(field, v)| Problem::new(field, format!("not a finite number ({v})")))
+            .collect()
+    }
+}
+
+/// An agent's twelve numbers with their names, in schema order.
+fn agent_fields(a: &AgentSpec) -> [(&'static str, f64); 12] {
+    [
+        ("x", a.x),
+        ("y", a.y),
+        ("z", a.z),
+        ("theta", a.theta),
+        ("h", a.h),
+        ("delta", a.delta),
+        ("r", a.r),
+        ("z_min", a.z_min),
+        ("z_max", a.z_max),
+        ("h_max", a.h_max),
+        ("delta_min", a.delta_min),
+        ("delta_max", a.delta_max),
+    ]
+}
