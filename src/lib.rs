@@ -12,6 +12,8 @@
 //! | [`scenario`] | scenario files (JSON/TOML), validation with one message per problem | — |
 //! | [`coverage`] | the model: camera footprint, guaranteed ellipse, quality, density, Ω | eqs. (2)–(9), (12)–(13) |
 //! | [`kernel`] | exact conic predicates and constructions | — |
+//! | [`arrangement`] | sub-arcs of all guaranteed ellipses and ∂Ω, exactly ordered and classified | — |
+//! | [`coverage::partition`] | cells, common regions, neutral region, areas, H | eqs. (14)–(18) |
 //! | [`plot`] | deterministic SVG drawings: Ω, guaranteed ellipses, ground positions | section V |
 //! | [`io`] | reading scenario files by extension, atomic writes | — |
 //! | [`cli`] | the `ptzcov` command line (`eval`) | — |
@@ -19,6 +21,7 @@
 //! Library code returns `Result` and never panics on user input.
 #![deny(missing_docs)]
 
+pub mod arrangement;
 pub mod cli;
 pub mod coverage;
 pub mod io;

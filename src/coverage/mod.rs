@@ -1,14 +1,18 @@
 //! The paper's model: cameras and their guaranteed regions (eqs. 2–9), quality (eqs. 12–13),
 //! density, the region Ω, and the swarm they make up.
 
+pub mod baseline;
 pub mod camera;
 pub mod density;
+pub mod integrals;
+pub mod partition;
 pub mod quality;
 pub mod region;
 pub mod swarm;
 
 pub use camera::{AgentLimits, AgentState, BoundaryVelocity, CameraMode, Footprint, STATE_NAMES};
 pub use density::{Density, GaussianBump, GaussianMixture, Uniform};
+pub use partition::{CommonRegion, Label, Loop, Partition};
 pub use quality::{PaperQuality, QualityFunction};
 pub use region::{Region, RegionError};
 pub use swarm::{Agent, Swarm};
