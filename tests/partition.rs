@@ -349,9 +349,8 @@ fn through_a_vertex_and_tangent_to_an_edge() {
     let mart = martinez_h(&omega, &[c], &[1.0], 4096);
     assert!((p.cell_area[0] - mart).abs() < 25.0 * 2.0 * PI.powi(3) / 3.0 / 4096f64.powi(2) * 2.0);
     assert_consistent(&p);
-    assert_eq!(
+    assert!(
         p.counters.segment_exact > 0,
-        true,
         "the vertex and the tangency need the exact path"
     );
 }
@@ -365,7 +364,7 @@ fn containing_and_outside_omega() {
     );
     assert!(close(p.cell_area[0], 4.0, 1e-14));
     assert_eq!(p.cell_area[1], 0.0);
-    assert_eq!(p.neutral_area.abs() < 1e-14, true);
+    assert!(p.neutral_area.abs() < 1e-14);
     assert_eq!(p.cell_pieces(&p.loops(&Kernel::new())), vec![1, 0]);
     assert_consistent(&p);
 }
