@@ -6,28 +6,15 @@ use geo_booleanop::boolean::BooleanOp;
 use geo_types_06 as g6;
 use proptest::prelude::*;
 use ptzcov::coverage::baseline::polygon_partition;
-use ptzcov::coverage::{
-    Agent, AgentLimits, AgentState, CameraMode, Label, Partition, Region, Swarm, Uniform,
-};
+use ptzcov::coverage::{Label, Partition, Region, Swarm, Uniform};
 use ptzcov::kernel::{Ellipse, Kernel};
+
+mod common;
+use common::random_swarm;
 use std::f64::consts::PI;
 
 fn square(side: f64) -> Region {
     Region::new(vec![[0.0, 0.0], [side, 0.0], [side, side], [0.0, side]]).unwrap()
-}
-
-fn paper_region() -> Region {
-    Region::new(vec![
-        [0.0, 0.0],
-        [2.125, 0.0],
-        [2.9325, 1.5],
-        [2.975, 1.6],
-        [2.9325, 1.7],
-        [2.295, 2.1],
-        [0.85, 2.3],
-        [0.17, 1.2],
-    ])
-    .unwrap()
 }
 
 fn circle(c: [f64; 2], r: f64) -> Option<Ellipse> {
@@ -184,43 +171,6 @@ fn martinez_h(region: &Region, ellipses: &[Option<Ellipse>], quality: &[f64], n:
         covered = covered.union(&c);
     }
     h
-}
-
-fn random_swarm(seed: u64, n: usize) -> Swarm {
-    let mut s = seed.wrapping_mul(0x9E3779B97F4A7C15) | 1;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
-    let region = paper_region();
-    let deg = PI / 180.0;
-    let limits = AgentLimits {
-        z_min: 0.3,
-        z_max: 1.8,
-        h_max: 50.0 * deg,
-        delta_min: 15.0 * deg,
-        delta_max: 35.0 * deg,
-        r: 0.1,
-    };
-    let mut agents = Vec::new();
-    while agents.len() < n {
-        let q = [0.2 + 2.7 * next(), 0.1 + 2.1 * next()];
-        if !region.contains(q) {
-            continue;
-        }
-        let state = AgentState {
-            x: q[0],
-            y: q[1],
-            z: 0.5 + 1.2 * next(),
-            theta: 2.0 * PI * next() - PI,
-            h: 0.6 * (2.0 * next() - 1.0),
-            delta: limits.delta_min + (limits.delta_max - limits.delta_min) * next(),
-        };
-        agents.push(Agent { state, limits });
-    }
-    Swarm::new(region, agents, CameraMode::Ptz)
 }
 
 #[test]

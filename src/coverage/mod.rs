@@ -3,8 +3,11 @@
 
 pub mod baseline;
 pub mod camera;
+pub mod check;
 pub mod density;
+pub mod gradient;
 pub mod integrals;
+pub mod local;
 pub mod partition;
 pub mod quality;
 pub mod region;
@@ -12,6 +15,7 @@ pub mod swarm;
 
 pub use camera::{AgentLimits, AgentState, BoundaryVelocity, CameraMode, Footprint, STATE_NAMES};
 pub use density::{Density, GaussianBump, GaussianMixture, Uniform};
+pub use gradient::{AgentGradient, gradient, neighbors};
 pub use partition::{CommonRegion, Label, Loop, Partition};
 pub use quality::{PaperQuality, QualityFunction};
 pub use region::{Region, RegionError};

@@ -52,6 +52,8 @@ pub struct Loop {
 pub struct Partition {
     /// The arrangement of the guaranteed ellipses and ∂Ω.
     pub arrangement: Arrangement,
+    /// For each agent, the arrangement curve of its guaranteed ellipse (`None`: empty region).
+    pub curve_of_agent: Vec<Option<usize>>,
     /// For every sub-arc, the labels `[left, right]` of its two sides.
     pub sides: Vec<[Label; 2]>,
     /// Common regions, sorted by their agent lists.
@@ -193,8 +195,13 @@ impl Partition {
             }
         }
         let n = ellipses.len();
+        let mut curve_of_agent = vec![None; n];
+        for (k, &(_, agent)) in input.iter().enumerate() {
+            curve_of_agent[agent] = Some(arrangement.curve_of_input[k]);
+        }
         let mut p = Partition {
             arrangement,
+            curve_of_agent,
             sides,
             common,
             quality,

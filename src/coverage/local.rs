@@ -1,0 +1,86 @@
+//! The distributed computation the paper's partition allows (remark after eq. 17): each agent
+//! computes its cell, its share of H and its gradient from its own state and its neighbours'
+//! states alone.
+
+use super::gradient::{AgentGradient, gradient};
+use super::partition::Partition;
+use super::swarm::Swarm;
+use crate::arrangement::candidates::overlap;
+use crate::kernel::{Ellipse, EllipseRelation, Kernel};
+
+/// What agent i computes on its own.
+#[derive(Debug, Clone, PartialEq)]
+pub struct LocalView {
+    /// The agent.
+    pub agent: usize,
+    /// N_i (eq. 21): the agents whose guaranteed regions meet its own, increasing.
+    pub neighbors: Vec<usize>,
+    /// |W_i|.
+    pub cell_area: f64,
+    /// ∫_{W_i} φ.
+    pub cell_mass: f64,
+    /// Its share of H: f_i∫_{W_i}φ plus an equal share of each common region it ties in.
+    pub share: f64,
+    /// ∂H/∂X_i.
+    pub gradient: AgentGradient,
+}
+
+/// Whether two guaranteed regions (closed ellipses) meet, decided exactly.
+fn regions_meet(kernel: &Kernel, a: &Ellipse, b: &Ellipse) -> bool {
+    if !overlap(&a.bbox(), &b.bbox()) {
+        return false;
+    }
+    !matches!(
+        kernel.intersect_ellipses(a, b).relation,
+        EllipseRelation::Disjoint
+    )
+}
+
+/// N_i for agent `i`: found with exact intersection tests against every other agent's region
+/// (bounding boxes first).
+pub fn neighbors_of(swarm: &Swarm, i: usize, kernel: &Kernel) -> Vec<usize> {
+    let ellipses = swarm.guaranteed_ellipses();
+    let Some(own) = ellipses[i] else {
+        return Vec::new();
+    };
+    (0..swarm.agents.len())
+        .filter(|&j| j != i)
+        .filter(|&j| ellipses[j].is_some_and(|e| regions_meet(kernel, &own, &e)))
+        .collect()
+}
+
+/// Agent `i`'s view: the partition of Ω by its own and its neighbours' regions only.
+///
+/// ```
+/// use ptzcov::coverage::{local::local_view, Partition, gradient};
+/// use ptzcov::kernel::Kernel;
+/// let s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_II.json")).unwrap();
+/// let central = gradient(&Partition::new(&s.swarm, &Kernel::new()), &s.swarm);
+/// let mine = local_view(&s.swarm, 0, &Kernel::new());
+/// assert!((mine.gradient.value[0] - central[0].value[0]).abs() < 1e-12);
+/// ```
+pub fn local_view(swarm: &Swarm, i: usize, kernel: &Kernel) -> LocalView {
+    let neighbors = neighbors_of(swarm, i, kernel);
+    let mut sub = swarm.clone();
+    sub.agents = std::iter::once(i)
+        .chain(neighbors.iter().copied())
+        .map(|j| swarm.agents[j])
+        .collect();
+    let p = Partition::new(&sub, kernel);
+    let g = gradient(&p, &sub)[0];
+    let tied: f64 = p
+        .common
+        .iter()
+        .zip(&p.common_mass)
+        .filter(|(c, _)| c.agents.contains(&0))
+        .map(|(c, m)| c.quality * m / c.agents.len() as f64)
+        .sum();
+    LocalView {
+        agent: i,
+        neighbors,
+        cell_area: p.cell_area[0],
+        cell_mass: p.cell_mass[0],
+        share: p.quality[0] * p.cell_mass[0] + tied,
+        gradient: g,
+    }
+}
