@@ -371,3 +371,76 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn gaussian_mixture_integrals_match_closed_forms() {
+    use ptzcov::coverage::{GaussianBump, GaussianMixture};
+    let k = Kernel::new();
+    // An isotropic bump over a disc centred at its mean: base·πR² + w·2πσ²(1 − e^{−R²/2σ²}).
+    let (w, s, r, base) = (2.0, 0.4, 0.9, 0.5);
+    let d = GaussianMixture {
+        base,
+        bumps: vec![GaussianBump {
+            weight: w,
+            mean: [2.0, 2.0],
+            sigma: [s, s],
+        }],
+    };
+    let p = Partition::build(&square(4.0), &[circle([2.0, 2.0], r)], vec![1.0], &d, &k);
+    let expect = base * PI * r * r + w * 2.0 * PI * s * s * (1.0 - (-r * r / (2.0 * s * s)).exp());
+    assert!(
+        close(p.cell_mass[0], expect, 1e-11),
+        "{} vs {expect}",
+        p.cell_mass[0]
+    );
+    // Anisotropic bumps over a square Ω covered entirely: products of erf differences.
+    let bumps = vec![
+        GaussianBump {
+            weight: 1.5,
+            mean: [0.7, 1.2],
+            sigma: [0.3, 0.5],
+        },
+        GaussianBump {
+            weight: 0.8,
+            mean: [1.6, 0.4],
+            sigma: [0.6, 0.2],
+        },
+    ];
+    let d = GaussianMixture {
+        base: 0.1,
+        bumps: bumps.clone(),
+    };
+    let p = Partition::build(&square(2.0), &[circle([1.0, 1.0], 5.0)], vec![1.0], &d, &k);
+    let c = (PI / 2.0).sqrt();
+    let axis = |m: f64, s: f64| {
+        s * c * (series_erf((2.0 - m) / (s * 2f64.sqrt())) - series_erf(-m / (s * 2f64.sqrt())))
+    };
+    let expect = 0.1 * 4.0
+        + bumps
+            .iter()
+            .map(|b| b.weight * axis(b.mean[0], b.sigma[0]) * axis(b.mean[1], b.sigma[1]))
+            .sum::<f64>();
+    assert!(
+        close(p.cell_mass[0], expect, 1e-11),
+        "{} vs {expect}",
+        p.cell_mass[0]
+    );
+    assert!(close(p.objective(), expect, 1e-11));
+}
+
+/// erf by its Maclaurin series (converges fast for |x| ≤ 4), independent of the crate's libm.
+fn series_erf(x: f64) -> f64 {
+    if x.abs() > 5.0 {
+        return x.signum();
+    }
+    let (mut term, mut sum, mut n) = (x, x, 0.0);
+    while term.abs() > 1e-17 * sum.abs().max(1e-300) {
+        n += 1.0;
+        term *= -x * x / n;
+        sum += term / (2.0 * n + 1.0);
+        if n > 200.0 {
+            break;
+        }
+    }
+    2.0 / PI.sqrt() * sum
+}
