@@ -15,8 +15,9 @@
 //! | [`arrangement`] | sub-arcs of all guaranteed ellipses and ∂Ω, exactly ordered and classified | — |
 //! | [`coverage::partition`] | cells, common regions, neutral region, areas, H | eqs. (14)–(18) |
 //! | [`plot`] | deterministic SVG drawings: Ω, guaranteed ellipses, ground positions | section V |
-//! | [`io`] | reading scenario files by extension, atomic writes | — |
-//! | [`cli`] | the `ptzcov` command line (`eval`) | — |
+//! | [`plot::partition`] | the partition drawn exactly: cells and common regions as elliptic-arc paths | eqs. (14)–(16) |
+//! | [`io`] | reading scenario files by extension and ellipse lists, atomic writes | — |
+//! | [`cli`] | the `ptzcov` command line (`eval`, `arrangement`) | — |
 //!
 //! Library code returns `Result` and never panics on user input.
 #![deny(missing_docs)]
@@ -28,3 +29,4 @@ pub mod io;
 pub mod kernel;
 pub mod plot;
 pub mod scenario;
+pub mod sim;

@@ -1,0 +1,166 @@
+//! The simulator: monotone mode never decreases H, constraints hold at every recorded step,
+//! fixed mode counts its decreases honestly, and the paper's PTZ-versus-downward claim.
+
+mod common;
+
+use common::random_swarm;
+use ptzcov::coverage::{CameraMode, Swarm};
+use ptzcov::sim::{Mode, Run, Settings, Stop, project_to_region, simulate};
+
+fn settings(mode: Mode, t_final: f64) -> Settings {
+    Settings {
+        dt: 0.1,
+        t_final,
+        gains: [1.0, 1.0, 1.0, 1.0, 0.1],
+        tolerance: 1e-6,
+        mode,
+        max_backtracks: 30,
+        max_steps: 100_000,
+    }
+}
+
+fn load(path: &str) -> Swarm {
+    ptzcov::io::load_scenario(std::path::Path::new(path))
+        .expect("shipped scenario")
+        .swarm
+}
+
+fn assert_constraints(swarm: &Swarm, run: &Run) {
+    for step in &run.steps {
+        for (a, s) in swarm.agents.iter().zip(&step.states) {
+            let l = &a.limits;
+            assert!(
+                swarm.region.contains([s.x, s.y]),
+                "q outside Ω at t = {}",
+                step.time
+            );
+            assert!(
+                l.z_min <= s.z && s.z <= l.z_max,
+                "z = {} at t = {}",
+                s.z,
+                step.time
+            );
+            assert!(s.h.abs() < l.h_max, "h = {} at t = {}", s.h, step.time);
+            assert!(
+                l.delta_min <= s.delta && s.delta <= l.delta_max,
+                "δ = {} at t = {}",
+                s.delta,
+                step.time
+            );
+            if swarm.camera == CameraMode::Downward {
+                assert_eq!(s.h, 0.0);
+            }
+        }
+    }
+}
+
+fn assert_monotone(run: &Run) {
+    assert_eq!(run.h_decreases, 0);
+    for w in run.steps.windows(2) {
+        assert!(
+            w[1].objective >= w[0].objective,
+            "H fell from {} to {} at t = {}",
+            w[0].objective,
+            w[1].objective,
+            w[1].time
+        );
+    }
+}
+
+#[test]
+fn monotone_mode_never_decreases_h_on_the_case_studies() {
+    for path in ["data/case_study_I.json", "data/case_study_II.json"] {
+        for camera in [CameraMode::Ptz, CameraMode::Downward] {
+            let mut s = load(path);
+            s.camera = camera;
+            let run = simulate(&s, &settings(Mode::Monotone, 3.0), &mut |_| {});
+            assert_monotone(&run);
+            assert_constraints(&s, &run);
+            assert!(run.steps.last().unwrap().objective > run.steps[0].objective);
+        }
+    }
+}
+
+#[test]
+fn monotone_mode_never_decreases_h_on_random_scenarios() {
+    for seed in 0..25 {
+        let mut s = random_swarm(500 + seed, 2 + seed as usize % 6);
+        // Large gains provoke overshoot; backtracking must still keep H monotone.
+        let mut st = settings(Mode::Monotone, 2.0);
+        st.gains = [3.0, 3.0, 3.0, 3.0, 1.0];
+        if seed % 2 == 1 {
+            s.camera = CameraMode::Downward;
+        }
+        let run = simulate(&s, &st, &mut |_| {});
+        assert_monotone(&run);
+        assert_constraints(&s, &run);
+    }
+}
+
+#[test]
+fn fixed_mode_counts_its_decreases() {
+    let s = load("data/case_study_I.json");
+    let mut st = settings(Mode::Fixed, 5.0);
+    st.gains = [1.0; 5];
+    let run = simulate(&s, &st, &mut |_| {});
+    let counted = run
+        .steps
+        .windows(2)
+        .filter(|w| w[1].objective < w[0].objective)
+        .count();
+    assert_eq!(run.h_decreases, counted);
+    assert!(counted > 0, "with these gains the explicit steps overshoot");
+    assert!(
+        run.steps
+            .windows(2)
+            .all(|w| (w[1].time - w[0].time - 0.1).abs() < 1e-12)
+    );
+    assert_constraints(&s, &run);
+}
+
+#[test]
+fn runs_stop_when_converged_or_at_final_time() {
+    let s = load("data/case_study_I.json");
+    let mut st = settings(Mode::Monotone, 1.0);
+    let short = simulate(&s, &st, &mut |_| {});
+    assert_eq!(short.stop, Stop::FinalTime);
+    assert!((short.steps.last().unwrap().time - 1.0).abs() < 1e-9);
+    st.tolerance = 1e3;
+    let loose = simulate(&s, &st, &mut |_| {});
+    assert_eq!(loose.stop, Stop::Converged);
+    assert_eq!(loose.steps.len(), 2);
+}
+
+#[test]
+fn projection_lands_inside_omega() {
+    let s = load("data/case_study_II.json");
+    for p in [
+        [-1.0, -1.0],
+        [5.0, 1.6],
+        [1.0, 10.0],
+        [2.9325, 1.5],
+        [3.0, 1.6],
+    ] {
+        let q = project_to_region(&s.region, p);
+        assert!(s.region.contains(q), "{p:?} → {q:?}");
+    }
+}
+
+/// The paper's claim: pan-tilt-zoom cameras end with a higher H than downward-facing ones from
+/// the same initial positions, in both case studies (with the shipped scenarios' settings).
+#[test]
+fn ptz_beats_downward_in_both_case_studies() {
+    for path in ["data/case_study_I.json", "data/case_study_II.json"] {
+        let sc = ptzcov::io::load_scenario(std::path::Path::new(path)).unwrap();
+        let st = Settings::from_scenario(&sc.simulation, Mode::Monotone);
+        let final_h = |camera| {
+            let mut s = sc.swarm.clone();
+            s.camera = camera;
+            let run = simulate(&s, &st, &mut |_| {});
+            assert_monotone(&run);
+            run.steps.last().unwrap().objective
+        };
+        let (ptz, down) = (final_h(CameraMode::Ptz), final_h(CameraMode::Downward));
+        assert!(ptz > down, "{path}: PTZ {ptz} vs downward {down}");
+    }
+}
