@@ -5,31 +5,11 @@ use ptzcov::coverage::{AgentState, CameraMode, Footprint};
 use ptzcov::io::{load_scenario, read_scenario, write_atomic};
 use ptzcov::scenario::{DensityKind, ScenarioError, ScenarioFile, SimulationSettings};
 use serde_json::{Value, json};
-use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
+use std::path::Path;
+use std::process::Output;
 
-fn data(name: &str) -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("data")
-        .join(name)
-}
-
-/// A fresh, empty directory for one test.
-fn scratch(test: &str) -> PathBuf {
-    let dir = Path::new(env!("CARGO_TARGET_TMPDIR"))
-        .join("scenario-tests")
-        .join(test);
-    let _ = std::fs::remove_dir_all(&dir);
-    std::fs::create_dir_all(&dir).expect("scratch directory");
-    dir
-}
-
-fn ptzcov(args: &[&Path]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_ptzcov"))
-        .args(args)
-        .output()
-        .expect("run ptzcov")
-}
+mod cli;
+use cli::{data, ptzcov, scratch};
 
 fn eval(file: &Path, svg: &Path) -> Output {
     ptzcov(&[
@@ -139,7 +119,7 @@ fn shipped_data_files_validate() {
         .filter(|p| p.extension().is_some_and(|e| e == "json" || e == "toml"))
         .collect();
     names.sort();
-    assert_eq!(names.len(), 4, "{names:?}");
+    assert_eq!(names.len(), 5, "{names:?}");
     for path in &names {
         let s = load_scenario(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
@@ -588,16 +568,21 @@ fn eval_reports_the_model_deterministically() {
         assert_eq!(got["center"], json!(f.center));
         assert_eq!(got["guaranteed_axes"], json!([f.a - r, f.b - r]));
     }
-    // The drawing: Ω, six dashed ellipses of two half arcs each, six dots.
+    // The drawing: Ω, six dashed ellipses of two half arcs each, six dots (the cells are checked
+    // in tests/cli_partition.rs).
     let svg = std::fs::read_to_string(&svg1).unwrap();
     assert_eq!(svg.matches("<polygon").count(), 1);
-    assert_eq!(svg.matches("stroke-dasharray").count(), 6);
-    assert_eq!(svg.matches(" A").count(), 12);
+    let dashed: Vec<&str> = svg
+        .lines()
+        .filter(|l| l.contains("stroke-dasharray"))
+        .collect();
+    assert_eq!(dashed.len(), 6);
+    assert!(dashed.iter().all(|l| l.matches(" A").count() == 2));
     assert_eq!(svg.matches("<circle").count(), 6);
 }
 
 #[test]
-fn eval_needs_an_output_and_help_lists_only_eval() {
+fn eval_needs_an_output_and_help_lists_the_commands() {
     let out = ptzcov(&[Path::new("eval"), &data("region.json")]);
     assert_eq!(out.status.code(), Some(2));
     assert!(out.stdout.is_empty());
@@ -611,7 +596,7 @@ fn eval_needs_an_output_and_help_lists_only_eval() {
         .take_while(|l| !l.is_empty())
         .filter_map(|l| l.split_whitespace().next())
         .collect();
-    assert_eq!(commands, ["eval", "help"]);
+    assert_eq!(commands, ["eval", "arrangement", "help"]);
 }
 
 #[test]

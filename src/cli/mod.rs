@@ -2,9 +2,11 @@
 //! input (the scenario or the command line); every error goes to stderr, one line per problem,
 //! and nothing goes to stdout.
 
+pub mod arrangement;
 pub mod eval;
 
 use clap::{Parser, Subcommand};
+use serde::Serialize;
 use std::io::Write;
 
 /// Exit code for bad input: an invalid scenario or command line (clap uses it too).
@@ -26,8 +28,12 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Evaluate the model at a scenario's agent states: each agent's quality f_i, sensing
-    /// ellipse and guaranteed region.
+    /// ellipse and guaranteed region, and the partition into cells, common regions and the
+    /// neutral region with its areas and the objective H.
     Eval(eval::EvalArgs),
+    /// Build the arrangement of a list of ellipses and print its vertex, edge and face counts
+    /// and the build time.
+    Arrangement(arrangement::ArrangementArgs),
 }
 
 /// A failed command: its exit code and its messages, one line each.
@@ -57,6 +63,21 @@ impl Failure {
     }
 }
 
+/// `value` as pretty JSON with a final newline.
+fn to_json(value: &impl Serialize) -> Result<String, Failure> {
+    serde_json::to_string_pretty(value)
+        .map(|text| text + "\n")
+        .map_err(|e| Failure::output(format!("cannot format the report: {e}")))
+}
+
+/// Writes `text` to stdout.
+fn print(text: &str) -> Result<(), Failure> {
+    std::io::stdout()
+        .lock()
+        .write_all(text.as_bytes())
+        .map_err(|e| Failure::output(format!("cannot write to stdout: {e}")))
+}
+
 /// Runs the command line of this process and returns the exit code.
 pub fn run() -> i32 {
     let cli = match Cli::try_parse() {
@@ -69,6 +90,7 @@ pub fn run() -> i32 {
     };
     let result = match &cli.command {
         Command::Eval(args) => eval::run(args),
+        Command::Arrangement(args) => arrangement::run(args),
     };
     match result {
         Ok(()) => 0,

@@ -1,6 +1,11 @@
-//! Files: reading scenarios by extension, and writing outputs atomically so that a failed run
-//! never leaves a partial file behind.
+//! Files: reading scenarios by extension, reading ellipse lists, and writing outputs atomically
+//! so that a failed run never leaves a partial file behind.
 
+pub mod ellipses;
+
+pub use ellipses::parse_ellipses;
+
+use crate::kernel::Ellipse;
 use crate::scenario::{Problem, Scenario, ScenarioError, ScenarioFile};
 use std::fs;
 use std::io::Write;
@@ -10,8 +15,7 @@ use std::sync::atomic::{AtomicU64, Ordering};
 /// Reads a scenario file: `.json` as JSON, `.toml` as TOML, anything else as JSON (and, if that
 /// fails, says which formats are accepted).
 pub fn read_scenario(path: &Path) -> Result<ScenarioFile, ScenarioError> {
-    let text = fs::read_to_string(path)
-        .map_err(|e| Problem::new(path.display().to_string(), format!("cannot read: {e}")))?;
+    let text = read_text(path)?;
     match path.extension().and_then(|e| e.to_str()) {
         Some("json") => ScenarioFile::from_json(&text),
         Some("toml") => ScenarioFile::from_toml(&text),
@@ -22,6 +26,18 @@ pub fn read_scenario(path: &Path) -> Result<ScenarioFile, ScenarioError> {
             e
         }),
     }
+}
+
+/// Reads an ellipse list ([`ellipses`]); problems name the file and the line.
+pub fn read_ellipses(path: &Path) -> Result<Vec<Ellipse>, Vec<Problem>> {
+    let text = read_text(path).map_err(|p| vec![p])?;
+    parse_ellipses(&text, &path.display().to_string())
+}
+
+/// The text of a file, or a problem naming it.
+fn read_text(path: &Path) -> Result<String, Problem> {
+    fs::read_to_string(path)
+        .map_err(|e| Problem::new(path.display().to_string(), format!("cannot read: {e}")))
 }
 
 /// Reads and validates a scenario file.

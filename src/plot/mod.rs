@@ -1,6 +1,8 @@
 //! Drawings of a swarm in the paper's style (section V): Ω in black, the boundaries of the
-//! guaranteed sensed regions dashed red, the agents' ground positions as black dots.
+//! guaranteed sensed regions dashed red, the agents' ground positions as black dots; and, in
+//! [`partition`], the cells and common regions drawn exactly from their boundary loops.
 
+pub mod partition;
 pub mod svg;
 
 pub use svg::{PathCmd, PlotError, Style, SvgCanvas};
@@ -10,8 +12,20 @@ use crate::coverage::Swarm;
 /// Width of a configuration drawing, in pixels.
 pub const WIDTH_PX: f64 = 600.0;
 
+/// The world box of a drawing of `swarm`: Ω and every non-empty guaranteed ellipse.
+pub fn frame(swarm: &Swarm) -> [f64; 4] {
+    swarm
+        .guaranteed_ellipses()
+        .iter()
+        .flatten()
+        .fold(swarm.region.bbox(), |b, e| {
+            let [x0, y0, x1, y1] = e.bbox();
+            [b[0].min(x0), b[1].min(y0), b[2].max(x1), b[3].max(y1)]
+        })
+}
+
 /// The configuration of `swarm`: Ω, each guaranteed ellipse of eq. (9) (none where it is empty)
-/// and each ground position q_i. The frame holds Ω and every guaranteed ellipse.
+/// and each ground position q_i with its index. The frame is [`frame`].
 ///
 /// ```
 /// use ptzcov::coverage::{Agent, AgentLimits, AgentState, CameraMode, Region, Swarm};
@@ -24,27 +38,32 @@ pub const WIDTH_PX: f64 = 600.0;
 /// assert_eq!(svg.matches(" A").count(), 2); // one ellipse, two half arcs
 /// ```
 pub fn configuration(swarm: &Swarm) -> Result<String, PlotError> {
-    // Each non-empty guaranteed region with the footprint it is drawn from.
-    let regions: Vec<_> = swarm
-        .agents
-        .iter()
-        .filter_map(|a| {
-            a.guaranteed_ellipse()
-                .map(|e| (e, a.footprint(), a.limits.r))
-        })
-        .collect();
-    let frame = regions.iter().fold(swarm.region.bbox(), |b, (e, _, _)| {
-        let [x0, y0, x1, y1] = e.bbox();
-        [b[0].min(x0), b[1].min(y0), b[2].max(x1), b[3].max(y1)]
-    });
-    let mut canvas = SvgCanvas::new(frame, WIDTH_PX)?;
+    let mut canvas = SvgCanvas::new(frame(swarm), WIDTH_PX)?;
+    draw_model(&mut canvas, swarm);
+    Ok(canvas.finish())
+}
+
+/// Draws Ω, the dashed red guaranteed ellipses and the numbered ground positions: the layer on
+/// top of every drawing.
+fn draw_model(canvas: &mut SvgCanvas, swarm: &Swarm) {
     canvas.polygon(swarm.region.vertices(), &Style::stroke("black", 1.5));
     let dashed_red = Style::stroke("red", 1.2).dashed("6 4");
-    for (_, f, r) in &regions {
-        canvas.ellipse_path(f.center, f.guaranteed_axes(*r), f.theta, &dashed_red);
-    }
     for a in &swarm.agents {
-        canvas.circle([a.state.x, a.state.y], 2.5, &Style::fill("black"));
+        if a.guaranteed_ellipse().is_some() {
+            let f = a.footprint();
+            canvas.ellipse_path(
+                f.center,
+                f.guaranteed_axes(a.limits.r),
+                f.theta,
+                &dashed_red,
+            );
+        }
     }
-    Ok(canvas.finish())
+    // Labels sit 4 px right of and above their dot.
+    let offset = 4.0 / canvas.scale();
+    for (i, a) in swarm.agents.iter().enumerate() {
+        let q = [a.state.x, a.state.y];
+        canvas.circle(q, 2.5, &Style::fill("black"));
+        canvas.text([q[0] + offset, q[1] + offset], 10.0, &i.to_string());
+    }
 }

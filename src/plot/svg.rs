@@ -18,6 +18,8 @@ pub struct Style {
     pub dash: Option<String>,
     /// Fill colour, or `"none"`.
     pub fill: String,
+    /// Fill by the even-odd rule rather than SVG's default non-zero winding rule.
+    pub even_odd: bool,
 }
 
 impl Style {
@@ -28,6 +30,7 @@ impl Style {
             stroke_width: width,
             dash: None,
             fill: "none".into(),
+            even_odd: false,
         }
     }
 
@@ -38,6 +41,7 @@ impl Style {
             stroke_width: 0.0,
             dash: None,
             fill: color.into(),
+            even_odd: false,
         }
     }
 
@@ -53,6 +57,15 @@ impl Style {
     pub fn filled(self, color: &str) -> Self {
         Style {
             fill: color.into(),
+            ..self
+        }
+    }
+
+    /// This style filled by the even-odd rule, so that a subpath inside another is a hole
+    /// whatever the orientations.
+    pub fn even_odd(self) -> Self {
+        Style {
+            even_odd: true,
             ..self
         }
     }
@@ -164,6 +177,11 @@ impl SvgCanvas {
         })
     }
 
+    /// Pixels per world unit.
+    pub fn scale(&self) -> f64 {
+        self.scale
+    }
+
     /// The pixel position of world point `p`.
     pub fn to_screen(&self, p: [f64; 2]) -> [f64; 2] {
         [
@@ -186,6 +204,9 @@ impl SvgCanvas {
         );
         if let Some(dash) = &style.dash {
             let _ = write!(attrs, r#" stroke-dasharray="{}""#, escape(dash));
+        }
+        if style.even_odd {
+            attrs.push_str(r#" fill-rule="evenodd""#);
         }
         let _ = writeln!(self.body, "<{tag} {geometry}{attrs}/>");
     }
