@@ -30,3 +30,4 @@ pub mod kernel;
 pub mod plot;
 pub mod scenario;
 pub mod sim;
+pub mod workload;

@@ -1,0 +1,81 @@
+//! Seeded workloads for benchmarks: ellipses placed so that each overlaps about three others, and
+//! swarms of any size whose guaranteed regions do the same. The generator is deterministic, so
+//! every benchmark run measures the same inputs.
+
+use crate::coverage::{Agent, AgentLimits, AgentState, CameraMode, Region, Swarm};
+use crate::kernel::Ellipse;
+use std::f64::consts::PI;
+
+/// A seeded xorshift generator of uniform numbers in [0, 1).
+#[derive(Debug, Clone)]
+pub struct Rng(u64);
+
+impl Rng {
+    /// A generator from a seed (any value).
+    pub fn new(seed: u64) -> Self {
+        Rng(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1)
+    }
+
+    /// The next number in [0, 1).
+    pub fn next_f64(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+
+    /// A number in [lo, hi).
+    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.next_f64()
+    }
+}
+
+/// The side of the square holding `n` ellipses of mean semi-axis 0.3 so that each overlaps
+/// about three others: the expected number of centres within the overlap distance is
+/// n·π·d²/L² with d ≈ 0.6 the mean sum of semi-axes, set to 3.
+fn side(n: usize) -> f64 {
+    (n as f64 * PI * 0.6 * 0.6 / 3.0).sqrt()
+}
+
+/// `n` random ellipses (semi-axes in [0.15, 0.45], any orientation) in a square sized so that
+/// each overlaps about three others.
+///
+/// ```
+/// let e = ptzcov::workload::random_ellipses(300, 1);
+/// assert_eq!(e.len(), 300);
+/// ```
+pub fn random_ellipses(n: usize, seed: u64) -> Vec<Ellipse> {
+    let mut rng = Rng::new(seed);
+    let l = side(n);
+    (0..n)
+        .map(|_| {
+            let c = [rng.range(0.0, l), rng.range(0.0, l)];
+            let (a, b) = (rng.range(0.15, 0.45), rng.range(0.15, 0.45));
+            Ellipse::from_axes(c, a, b, rng.range(0.0, PI)).expect("positive semi-axes")
+        })
+        .collect()
+}
+
+/// A swarm of `n` agents with the paper's limits on a square Ω sized so that each guaranteed
+/// region overlaps about three others (their semi-axes are about 0.3).
+pub fn random_swarm(n: usize, seed: u64) -> Swarm {
+    let mut rng = Rng::new(seed);
+    let l = side(n);
+    let region = Region::new(vec![[0.0, 0.0], [l, 0.0], [l, l], [0.0, l]]).expect("a square");
+    let deg = PI / 180.0;
+    let limits = AgentLimits { z_min: 0.3, z_max: 1.8, h_max: 50.0 * deg, delta_min: 15.0 * deg, delta_max: 35.0 * deg, r: 0.05 };
+    let agents = (0..n)
+        .map(|_| {
+            let state = AgentState {
+                x: rng.range(0.0, l),
+                y: rng.range(0.0, l),
+                z: rng.range(0.6, 1.0),
+                theta: rng.range(-PI, PI),
+                h: rng.range(-0.3, 0.3),
+                delta: rng.range(0.3, 0.5),
+            };
+            Agent { state, limits }
+        })
+        .collect();
+    Swarm::new(region, agents, CameraMode::Ptz)
+}
