@@ -9,7 +9,7 @@ pub fn overlap(a: &BBox, b: &BBox) -> bool {
     a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
 }
 
-/// All pairs `(i, j)`, `i < j`, of boxes that meet, sorted. Each box is entered in the grid cells
+/// All pairs `(i, j)`, `i < j`, of boxes that meet, in a deterministic order. Each box is entered in the grid cells
 /// it covers; a pair is reported only from the cell holding the lower-left corner of the two
 /// boxes' intersection, so no pair is reported twice.
 ///
@@ -54,19 +54,43 @@ pub fn overlapping_pairs(boxes: &[BBox]) -> Vec<(usize, usize)> {
         (((span[3] - span[1]) / cell) as usize + 1).min(4096),
     ];
     let index = |v: f64, k: usize| (((v - span[k]) / cell) as usize).min(dims[k] - 1);
-    let mut cells: Vec<Vec<u32>> = vec![Vec::new(); dims[0] * dims[1]];
+    // Cell membership as one list ordered by cell (counting sort), boxes in input order.
+    let span_of = |b: &BBox| {
+        (
+            index(b[0], 0)..=index(b[2], 0),
+            index(b[1], 1)..=index(b[3], 1),
+        )
+    };
+    let mut start = vec![0usize; dims[0] * dims[1] + 1];
+    for b in boxes {
+        let (xs, ys) = span_of(b);
+        for gy in ys {
+            for gx in xs.clone() {
+                start[gy * dims[0] + gx + 1] += 1;
+            }
+        }
+    }
+    for c in 0..dims[0] * dims[1] {
+        start[c + 1] += start[c];
+    }
+    let mut fill = start.clone();
+    let mut members = vec![0u32; start[dims[0] * dims[1]]];
     for (i, b) in boxes.iter().enumerate() {
-        for gx in index(b[0], 0)..=index(b[2], 0) {
-            for gy in index(b[1], 1)..=index(b[3], 1) {
-                cells[gy * dims[0] + gx].push(i as u32);
+        let (xs, ys) = span_of(b);
+        for gy in ys {
+            for gx in xs.clone() {
+                let c = gy * dims[0] + gx;
+                members[fill[c]] = i as u32;
+                fill[c] += 1;
             }
         }
     }
     let mut out = Vec::new();
-    for (c, members) in cells.iter().enumerate() {
+    for c in 0..dims[0] * dims[1] {
         let (gx, gy) = (c % dims[0], c / dims[0]);
-        for (k, &i) in members.iter().enumerate() {
-            for &j in &members[k + 1..] {
+        let cell = &members[start[c]..start[c + 1]];
+        for (k, &i) in cell.iter().enumerate() {
+            for &j in &cell[k + 1..] {
                 let (a, b) = (&boxes[i as usize], &boxes[j as usize]);
                 if overlap(a, b) && index(a[0].max(b[0]), 0) == gx && index(a[1].max(b[1]), 1) == gy
                 {
@@ -75,6 +99,5 @@ pub fn overlapping_pairs(boxes: &[BBox]) -> Vec<(usize, usize)> {
             }
         }
     }
-    out.sort_unstable();
     out
 }

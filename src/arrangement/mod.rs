@@ -8,8 +8,11 @@ mod rotation;
 
 pub use rotation::HalfEdge;
 
-use crate::kernel::{Curve, Ellipse, EllipseRelation, Kernel, Param, Sample, Segment, Side};
+use crate::kernel::{
+    Curve, Ellipse, EllipseRelation, IntersectionPoint, Kernel, Param, Sample, Segment, Side,
+};
 use candidates::{overlap, overlapping_pairs};
+use smallvec::SmallVec;
 
 /// A curve of the arrangement: a guaranteed ellipse (identical ellipses merged, all owners kept)
 /// or an edge of Ω.
@@ -18,7 +21,7 @@ pub struct ArrCurve {
     /// The curve.
     pub curve: Curve,
     /// Agents whose guaranteed ellipse this is (empty for an edge of Ω).
-    pub owners: Vec<usize>,
+    pub owners: SmallVec<[usize; 1]>,
     /// For an edge of Ω, its index (edge k runs from vertex k to vertex k + 1).
     pub region_edge: Option<usize>,
     /// Its sub-arcs, in order along the curve.
@@ -49,8 +52,8 @@ pub struct Edge {
     pub start: f64,
     /// End parameter, greater than `start` (angles unwrapped).
     pub end: f64,
-    /// Ellipse curves (indices into `curves`) that strictly contain the sub-arc.
-    pub inside: Vec<usize>,
+    /// Where [`Arrangement::inside`] keeps the ellipse curves strictly containing the sub-arc.
+    pub(crate) inside: std::ops::Range<usize>,
     /// Where it lies relative to Ω.
     pub placement: Placement,
     /// A parameter strictly inside the sub-arc.
@@ -87,9 +90,9 @@ pub struct Vertex {
     /// A bound on the distance to the exact point.
     pub error: f64,
     /// The curves through it.
-    pub passages: Vec<Passage>,
+    pub passages: SmallVec<[Passage; 2]>,
     /// Pairs of curves meeting here and their multiplicities.
-    pub contacts: Vec<Contact>,
+    pub contacts: SmallVec<[Contact; 1]>,
 }
 
 /// The arrangement of ellipses and, optionally, the edges of Ω.
@@ -113,6 +116,8 @@ pub struct Arrangement {
     pub edges: Vec<Edge>,
     /// For each input ellipse, the index of its (merged) curve.
     pub curve_of_input: Vec<usize>,
+    /// The containment sets of all sub-arcs, end to end.
+    containment: Vec<usize>,
 }
 
 /// Union–find with the smallest index as representative.
@@ -139,19 +144,99 @@ impl Dsu {
 /// A sub-arc before it is stored: end vertices, parameter range and a sample.
 type Span = (Option<usize>, Option<usize>, f64, f64, Sample);
 
-/// A point of one curve met by another curve.
+/// A point of one curve met by another curve: the kernel's point `point`, seen from its first
+/// or second curve.
+#[derive(Clone, Copy)]
 struct Incidence {
-    param: Param,
-    raw: usize,
-    other: usize,
-    multiplicity: u8,
+    curve: u32,
+    other: u32,
+    point: u32,
+    first: bool,
 }
 
 /// A distinct position along a curve: a vertex, its parameter and who meets the curve there.
 struct Position {
-    raw: usize,
-    param: Param,
-    meets: Vec<(usize, u8)>,
+    inc: Incidence,
+    meets: std::ops::Range<usize>,
+}
+
+/// The kernel's answers, gathered: every common point once, seen from both its curves.
+#[derive(Default)]
+struct Collector {
+    points: Vec<IntersectionPoint>,
+    incs: Vec<Incidence>,
+}
+
+impl Collector {
+    fn add(&mut self, a: usize, b: usize, points: Vec<IntersectionPoint>) {
+        for p in points {
+            let point = self.points.len() as u32;
+            self.points.push(p);
+            let (a, b) = (a as u32, b as u32);
+            self.incs.push(Incidence {
+                curve: a,
+                other: b,
+                point,
+                first: true,
+            });
+            self.incs.push(Incidence {
+                curve: b,
+                other: a,
+                point,
+                first: false,
+            });
+        }
+    }
+
+    fn param(&self, i: &Incidence) -> &Param {
+        let p = &self.points[i.point as usize];
+        if i.first { &p.on_first } else { &p.on_second }
+    }
+
+    fn multiplicity(&self, i: &Incidence) -> u8 {
+        self.points[i.point as usize].multiplicity
+    }
+}
+
+/// Buffers reused from curve to curve while splitting.
+#[derive(Default)]
+struct Scratch {
+    spans: Vec<Span>,
+    inside: Vec<usize>,
+    vertices: Vec<usize>,
+}
+
+/// `neighbors` as ranges into one list: the curves each curve was paired with.
+struct Neighbors {
+    start: Vec<usize>,
+    list: Vec<usize>,
+}
+
+impl Neighbors {
+    fn new(n: usize, pairs: Vec<(usize, usize)>) -> Self {
+        // Counting sort by curve: each pair is listed under both its curves.
+        let mut start = vec![0; n + 1];
+        for &(a, b) in &pairs {
+            start[a + 1] += 1;
+            start[b + 1] += 1;
+        }
+        for c in 0..n {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
+        let mut list = vec![0; 2 * pairs.len()];
+        for &(a, b) in &pairs {
+            list[fill[a]] = b;
+            fill[a] += 1;
+            list[fill[b]] = a;
+            fill[b] += 1;
+        }
+        Neighbors { start, list }
+    }
+
+    fn of(&self, c: usize) -> &[usize] {
+        &self.list[self.start[c]..self.start[c + 1]]
+    }
 }
 
 impl Arrangement {
@@ -176,14 +261,14 @@ impl Arrangement {
         }
         // Curves: one per class of identical ellipses, then Ω's edges.
         let mut curve_of_input = vec![usize::MAX; n];
-        let mut curves: Vec<ArrCurve> = Vec::new();
+        let mut curves: Vec<ArrCurve> = Vec::with_capacity(n + region.map_or(0, |r| r.len()));
         for i in 0..n {
             let r = identical.find(i);
             if r == i {
                 curve_of_input[i] = curves.len();
                 curves.push(ArrCurve {
                     curve: Curve::Ellipse(ellipses[i].0),
-                    owners: Vec::new(),
+                    owners: SmallVec::new(),
                     region_edge: None,
                     edges: Vec::new(),
                 });
@@ -197,150 +282,145 @@ impl Arrangement {
         for (k, s) in edges_in.iter().enumerate() {
             curves.push(ArrCurve {
                 curve: Curve::Segment(*s),
-                owners: Vec::new(),
+                owners: SmallVec::new(),
                 region_edge: Some(k),
                 edges: Vec::new(),
             });
         }
-        let mut incs: Vec<Vec<Incidence>> = (0..curves.len()).map(|_| Vec::new()).collect();
-        let mut neighbors: Vec<Vec<usize>> = vec![Vec::new(); curves.len()];
-        let mut raw_points: Vec<([f64; 2], f64)> = Vec::new();
-        let mut add = |incs: &mut Vec<Vec<Incidence>>,
-                       a: usize,
-                       pa: Param,
-                       b: usize,
-                       pb: Param,
-                       pt: ([f64; 2], f64),
-                       m: u8| {
-            let raw = raw_points.len();
-            raw_points.push(pt);
-            incs[a].push(Incidence {
-                param: pa,
-                raw,
-                other: b,
-                multiplicity: m,
-            });
-            incs[b].push(Incidence {
-                param: pb,
-                raw,
-                other: a,
-                multiplicity: m,
-            });
-        };
+        let mut paired: Vec<(usize, usize)> = Vec::with_capacity(pairs.len() + n_ell);
+        let mut col = Collector::default();
+        let total: usize = pairs.iter().map(|p| p.2.points.len()).sum();
+        col.points.reserve(total + 2 * edges_in.len());
+        col.incs.reserve(2 * (total + 2 * edges_in.len()));
         for (i, j, x) in pairs {
             if identical.find(i) != i || identical.find(j) != j {
                 continue;
             }
             let (ci, cj) = (curve_of_input[i], curve_of_input[j]);
-            neighbors[ci].push(cj);
-            neighbors[cj].push(ci);
-            for p in x.points {
-                add(
-                    &mut incs,
-                    ci,
-                    p.on_first,
-                    cj,
-                    p.on_second,
-                    (p.point, p.point_error),
-                    p.multiplicity,
-                );
-            }
+            paired.push((ci, cj));
+            col.add(ci, cj, x.points);
         }
         for c in 0..n_ell {
             let Curve::Ellipse(e) = curves[c].curve else {
                 unreachable!()
             };
             for (k, s) in edges_in.iter().enumerate() {
-                if !overlap(&e.bbox(), &s.bbox()) {
-                    continue;
-                }
-                let ck = n_ell + k;
-                neighbors[c].push(ck);
-                neighbors[ck].push(c);
-                for p in kernel.intersect_segment(&e, s).points {
-                    add(
-                        &mut incs,
-                        c,
-                        p.on_first,
-                        ck,
-                        p.on_second,
-                        (p.point, p.point_error),
-                        p.multiplicity,
-                    );
+                if overlap(&e.bbox(), &s.bbox()) {
+                    paired.push((c, n_ell + k));
+                    col.add(c, n_ell + k, kernel.intersect_segment(&e, s).points);
                 }
             }
         }
         // Ω's vertices: vertex k is s = 0 on edge k and s = 1 on edge k − 1.
         let m = edges_in.len();
         for (k, edge) in edges_in.iter().enumerate() {
-            let prev = n_ell + (k + m - 1) % m;
-            let zero = Param::rational(rug::Rational::new(), false);
-            let one = Param::rational(rug::Rational::from(1), false);
-            add(
-                &mut incs,
-                n_ell + k,
-                zero,
-                prev,
-                one,
-                (edge.start(), 0.0),
-                1,
-            );
+            let corner = IntersectionPoint {
+                on_first: Param::segment_point(0.0),
+                on_second: Param::segment_point(1.0),
+                point: edge.start(),
+                point_error: 0.0,
+                multiplicity: 1,
+            };
+            col.add(n_ell + k, n_ell + (k + m - 1) % m, vec![corner]);
         }
-        // Order each curve's points exactly; equal parameters are the same point.
-        let mut same = Dsu::new(raw_points.len());
-        let mut positions: Vec<Vec<Position>> = Vec::with_capacity(curves.len());
-        for list in incs.iter_mut() {
-            list.sort_by(|a, b| kernel.compare(&a.param, &b.param));
-            let mut ps: Vec<Position> = Vec::new();
-            for inc in list.drain(..) {
-                match ps.last_mut() {
-                    Some(last) if kernel.compare(&last.param, &inc.param).is_eq() => {
-                        same.union(last.raw, inc.raw);
-                        last.meets.push((inc.other, inc.multiplicity));
-                    }
-                    _ => ps.push(Position {
-                        raw: inc.raw,
-                        param: inc.param,
-                        meets: vec![(inc.other, inc.multiplicity)],
-                    }),
-                }
+        let neighbors = Neighbors::new(curves.len(), paired);
+        // Order each curve's points exactly (indices, not the points, are sorted); equal
+        // parameters are the same point.
+        // Sorting by the f64 keys puts every pair whose enclosures are disjoint in order; one
+        // insertion pass with the exact comparison then fixes the rest (few, adjacent).
+        let mut order = col.incs.clone();
+        order.sort_unstable_by(|x, y| {
+            x.curve
+                .cmp(&y.curve)
+                .then(col.param(x).key().total_cmp(&col.param(y).key()))
+        });
+        for i in 1..order.len() {
+            let mut j = i;
+            while j > 0
+                && order[j - 1].curve == order[j].curve
+                && kernel
+                    .compare(col.param(&order[j - 1]), col.param(&order[j]))
+                    .is_gt()
+            {
+                order.swap(j - 1, j);
+                j -= 1;
             }
-            positions.push(ps);
         }
-        // Vertices are classes of raw points, numbered in order of first appearance.
-        let mut vertex_of_root = vec![usize::MAX; raw_points.len()];
-        let mut vertices: Vec<Vertex> = Vec::new();
-        let mut vertex_of = |raw: usize, same: &mut Dsu, vertices: &mut Vec<Vertex>| {
-            let r = same.find(raw);
-            if vertex_of_root[r] == usize::MAX {
-                vertex_of_root[r] = vertices.len();
-                let (point, error) = raw_points[r];
+        let mut same = Dsu::new(col.points.len());
+        let mut positions: Vec<Position> = Vec::with_capacity(order.len());
+        let mut meets: Vec<(usize, u8)> = Vec::with_capacity(order.len());
+        let mut curve_positions = vec![0..0; curves.len()];
+        let mut k = 0;
+        while k < order.len() {
+            let c = order[k].curve as usize;
+            let first = positions.len();
+            while k < order.len() && order[k].curve as usize == c {
+                let inc = order[k];
+                let same_point = positions.len() > first
+                    && kernel
+                        .compare(
+                            col.param(&positions[positions.len() - 1].inc),
+                            col.param(&inc),
+                        )
+                        .is_eq();
+                if same_point {
+                    let last = positions.last_mut().expect("non-empty");
+                    same.union(last.inc.point as usize, inc.point as usize);
+                    last.meets.end += 1;
+                } else {
+                    positions.push(Position {
+                        inc,
+                        meets: meets.len()..meets.len() + 1,
+                    });
+                }
+                meets.push((inc.other as usize, col.multiplicity(&inc)));
+                k += 1;
+            }
+            curve_positions[c] = first..positions.len();
+        }
+        // Vertices are classes of points, numbered in order of first appearance.
+        let mut vertex_of_root = vec![usize::MAX; col.points.len()];
+        let mut vertices: Vec<Vertex> = Vec::with_capacity(col.points.len());
+        for r in 0..col.points.len() {
+            let root = same.find(r);
+            if vertex_of_root[root] == usize::MAX {
+                vertex_of_root[root] = vertices.len();
+                let p = &col.points[root];
                 vertices.push(Vertex {
-                    point,
-                    error,
-                    passages: Vec::new(),
-                    contacts: Vec::new(),
+                    point: p.point,
+                    error: p.point_error,
+                    passages: SmallVec::new(),
+                    contacts: SmallVec::new(),
                 });
             }
-            vertex_of_root[r]
-        };
-        for r in 0..raw_points.len() {
-            vertex_of(r, &mut same, &mut vertices);
         }
         let mut arr = Arrangement {
             curves,
             vertices,
-            edges: Vec::new(),
+            edges: Vec::with_capacity(positions.len() + n_ell),
+            containment: Vec::new(),
             curve_of_input,
         };
-        for (c, ps) in positions.iter().enumerate() {
-            let vs: Vec<usize> = ps
-                .iter()
-                .map(|p| vertex_of(p.raw, &mut same, &mut arr.vertices))
-                .collect();
-            arr.split_curve(kernel, c, ps, &vs, &neighbors[c], n_ell);
-            for (p, &v) in ps.iter().zip(&vs) {
-                for &(other, multiplicity) in &p.meets {
+        let mut scratch = Scratch::default();
+        for c in 0..arr.curves.len() {
+            let ps = &positions[curve_positions[c].clone()];
+            scratch.vertices.clear();
+            scratch.vertices.extend(
+                ps.iter()
+                    .map(|p| vertex_of_root[same.find(p.inc.point as usize)]),
+            );
+            arr.split_curve(
+                kernel,
+                c,
+                ps,
+                &col,
+                &meets,
+                &mut scratch,
+                neighbors.of(c),
+                n_ell,
+            );
+            for (p, &v) in ps.iter().zip(&scratch.vertices) {
+                for &(other, multiplicity) in &meets[p.meets.clone()] {
                     if c < other {
                         arr.vertices[v].contacts.push(Contact {
                             a: c,
@@ -355,64 +435,68 @@ impl Arrangement {
         arr
     }
 
+    /// The ellipse curves (indices into `curves`) that strictly contain sub-arc `e`, increasing.
+    pub fn inside(&self, e: usize) -> &[usize] {
+        &self.containment[self.edges[e].inside.clone()]
+    }
+
     /// Splits curve `c` at its positions into sub-arcs, with their containment sets.
+    #[allow(clippy::too_many_arguments)]
     fn split_curve(
         &mut self,
         kernel: &Kernel,
         c: usize,
         ps: &[Position],
-        vs: &[usize],
+        col: &Collector,
+        meets: &[(usize, u8)],
+        scratch: &mut Scratch,
         neighbors: &[usize],
         n_ell: usize,
     ) {
         let curve = self.curves[c].curve;
         let is_ellipse = matches!(curve, Curve::Ellipse(_));
+        let param = |i: usize| col.param(&ps[i].inc);
+        let vs = &scratch.vertices;
         let k = ps.len();
-        let mut spans: Vec<Span> = Vec::new();
+        let spans = &mut scratch.spans;
+        spans.clear();
         if k == 0 {
             let pi = std::f64::consts::PI;
             spans.push((None, None, -pi, pi, Sample::Key(0.0)));
         } else {
+            let angles: SmallVec<[f64; 8]> = (0..k).map(|i| param(i).angle()).collect();
             for i in 0..k - 1 {
-                let s = kernel.sample_between(&ps[i].param, &ps[i + 1].param);
-                spans.push((
-                    Some(vs[i]),
-                    Some(vs[i + 1]),
-                    ps[i].param.angle(),
-                    ps[i + 1].param.angle(),
-                    s,
-                ));
+                let s = kernel.sample_between(param(i), param(i + 1));
+                spans.push((Some(vs[i]), Some(vs[i + 1]), angles[i], angles[i + 1], s));
             }
             if is_ellipse {
-                let s = kernel.sample_wrapping(&ps[0].param, &ps[k - 1].param);
+                let s = kernel.sample_wrapping(param(0), param(k - 1));
                 let tau = 2.0 * std::f64::consts::PI;
                 spans.push((
                     Some(vs[k - 1]),
                     Some(vs[0]),
-                    ps[k - 1].param.angle(),
-                    ps[0].param.angle() + tau,
+                    angles[k - 1],
+                    angles[0] + tau,
                     s,
                 ));
             }
         }
         // Containment: direct side tests on the first sub-arc, then a curve met with odd
         // multiplicity toggles in or out.
-        let ellipse_neighbors: Vec<usize> =
-            neighbors.iter().copied().filter(|&x| x < n_ell).collect();
-        let mut inside: Vec<usize> = match spans.first() {
-            Some(first) => ellipse_neighbors
-                .iter()
-                .copied()
-                .filter(|&x| kernel.side(&curve, &first.4, &self.curves[x].curve) == Side::Inside)
-                .collect(),
-            None => Vec::new(),
-        };
+        let inside = &mut scratch.inside;
+        inside.clear();
+        if let Some(first) = spans.first() {
+            let at = kernel.sample_point(&curve, &first.4);
+            inside.extend(neighbors.iter().copied().filter(|&x| {
+                x < n_ell && kernel.side_at(&at, &self.curves[x].curve) == Side::Inside
+            }));
+        }
         inside.sort_unstable();
         inside.dedup();
-        let first_edge = self.edges.len();
-        for (idx, (from, to, start, end, sample)) in spans.into_iter().enumerate() {
+        self.curves[c].edges.reserve_exact(spans.len());
+        for (idx, (from, to, start, end, sample)) in spans.drain(..).enumerate() {
             if idx > 0 {
-                for &(other, m) in &ps[idx].meets {
+                for &(other, m) in &meets[ps[idx].meets.clone()] {
                     if other < n_ell && m % 2 == 1 {
                         match inside.binary_search(&other) {
                             Ok(pos) => {
@@ -424,13 +508,15 @@ impl Arrangement {
                 }
             }
             let e = self.edges.len();
+            let range = self.containment.len()..self.containment.len() + inside.len();
+            self.containment.extend_from_slice(inside);
             self.edges.push(Edge {
                 curve: c,
                 from,
                 to,
                 start,
                 end,
-                inside: inside.clone(),
+                inside: range,
                 placement: Placement::Inside,
                 sample,
             });
@@ -442,7 +528,6 @@ impl Arrangement {
                 Self::passage(&mut self.vertices[v], c).arriving = Some(e);
             }
         }
-        debug_assert!(self.edges.len() > first_edge || !is_ellipse);
     }
 
     fn passage(v: &mut Vertex, curve: usize) -> &mut Passage {
@@ -467,9 +552,10 @@ impl Arrangement {
         }
         let region_curves: Vec<Curve> = region.iter().map(|s| Curve::Segment(*s)).collect();
         let status = |on: &Curve, at: &Sample| {
+            let p = kernel.sample_point(on, at);
             if region_curves
                 .iter()
-                .all(|r| kernel.side(on, at, r) == Side::Inside)
+                .all(|r| kernel.side_at(&p, r) == Side::Inside)
             {
                 Placement::Inside
             } else {
@@ -478,26 +564,48 @@ impl Arrangement {
         };
         for c in 0..self.curves.len() {
             let curve = self.curves[c].curve;
-            let ids = self.curves[c].edges.clone();
+            let n_edges = self.curves[c].edges.len();
             if c >= n_ell {
-                ids.iter()
-                    .for_each(|&e| self.edges[e].placement = Placement::Boundary);
+                for k in 0..n_edges {
+                    let e = self.curves[c].edges[k];
+                    self.edges[e].placement = Placement::Boundary;
+                }
                 continue;
             }
-            let meets_region = ids.iter().any(|&e| {
-                let ed = &self.edges[e];
-                [ed.from, ed.to]
-                    .iter()
-                    .flatten()
-                    .any(|&v| self.vertices[v].passages.iter().any(|p| p.curve >= n_ell))
-            });
-            if meets_region {
-                for &e in &ids {
-                    self.edges[e].placement = status(&curve, &self.edges[e].sample);
+            // Tested directly on the first sub-arc; afterwards placement flips where the curve
+            // crosses the interior of one edge of Ω with odd multiplicity, and is tested again
+            // at a vertex of Ω (where a crossing need not flip it).
+            let mut placement = status(&curve, &self.edges[self.curves[c].edges[0]].sample);
+            for k in 0..n_edges {
+                let e = self.curves[c].edges[k];
+                if k > 0 {
+                    let v = self.edges[e]
+                        .from
+                        .expect("a curve with several sub-arcs has vertices");
+                    let vertex = &self.vertices[v];
+                    let mut region_here = vertex.passages.iter().filter(|p| p.curve >= n_ell);
+                    match (region_here.next(), region_here.next()) {
+                        (None, _) => {}
+                        (Some(edge), None) => {
+                            let m = vertex
+                                .contacts
+                                .iter()
+                                .find(|x| {
+                                    (x.a == c && x.b == edge.curve)
+                                        || (x.b == c && x.a == edge.curve)
+                                })
+                                .map_or(0, |x| x.multiplicity);
+                            if m % 2 == 1 {
+                                placement = match placement {
+                                    Placement::Inside => Placement::Outside,
+                                    _ => Placement::Inside,
+                                };
+                            }
+                        }
+                        (Some(_), Some(_)) => placement = status(&curve, &self.edges[e].sample),
+                    }
                 }
-            } else {
-                let p = status(&curve, &self.edges[ids[0]].sample);
-                ids.iter().for_each(|&e| self.edges[e].placement = p);
+                self.edges[e].placement = placement;
             }
         }
     }

@@ -69,7 +69,7 @@ impl Local<'_> {
     }
 
     fn contains(&self, edge: usize, curve: usize) -> bool {
-        self.arr.edges[edge].inside.binary_search(&curve).is_ok()
+        self.arr.inside(edge).binary_search(&curve).is_ok()
     }
 
     /// Whether `h`'s sub-arc starts into the left side of `g`'s curve, directed as `g`.

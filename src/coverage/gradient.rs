@@ -133,7 +133,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                     }
                     // Outward, the swept region is covered by `inside` ∪ {i}; inward (only for
                     // identical footprints) it stays covered by the other owners.
-                    let m_out = top_quality(p, edge.inside.iter().copied());
+                    let m_out = top_quality(p, arr.inside(ed).iter().copied());
                     let others = owners
                         .iter()
                         .filter(|&&j| j != i)
@@ -271,8 +271,8 @@ pub fn neighbors(p: &Partition) -> Vec<Vec<usize>> {
             out[i].extend(curve.owners.iter().filter(|&&j| j != i));
         }
     }
-    for e in &arr.edges {
-        for &c in &e.inside {
+    for (k, e) in arr.edges.iter().enumerate() {
+        for &c in arr.inside(k) {
             for &i in &arr.curves[e.curve].owners {
                 for &j in &arr.curves[c].owners {
                     out[i].push(j);

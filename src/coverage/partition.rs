@@ -86,7 +86,8 @@ struct Labeller<'a> {
 impl Labeller<'_> {
     fn label(&mut self, curves: impl Iterator<Item = usize>) -> Label {
         let mut best = f64::NEG_INFINITY;
-        let mut tied: Vec<usize> = Vec::new();
+        // Ties are rare: keep up to four agents inline.
+        let mut tied: smallvec::SmallVec<[usize; 4]> = smallvec::SmallVec::new();
         for c in curves {
             for &i in &self.arr.curves[c].owners {
                 let f = self.quality[i];
@@ -105,7 +106,7 @@ impl Labeller<'_> {
             _ => {
                 tied.sort_unstable();
                 let n = self.common.len();
-                Label::Common(*self.common.entry(tied).or_insert(n))
+                Label::Common(*self.common.entry(tied.to_vec()).or_insert(n))
             }
         }
     }
@@ -159,8 +160,8 @@ impl Partition {
             common: BTreeMap::new(),
         };
         let mut sides = Vec::with_capacity(arrangement.edges.len());
-        for e in &arrangement.edges {
-            let inside = e.inside.iter().copied();
+        for (k, e) in arrangement.edges.iter().enumerate() {
+            let inside = arrangement.inside(k).iter().copied();
             let s = match (e.placement, arrangement.curves[e.curve].curve) {
                 (Placement::Outside, _) => [Label::Outside, Label::Outside],
                 (Placement::Boundary, _) => [lab.label(inside), Label::Outside],
@@ -284,12 +285,29 @@ impl Partition {
             .zip(&self.common)
             .map(|(m, c)| m * c.quality)
             .sum();
-        cells + commons
+        0.0 + cells + commons
     }
 
     /// |Ω \ O|: the area covered by some guaranteed region inside Ω.
     pub fn covered_area(&self) -> f64 {
-        self.cell_area.iter().sum::<f64>() + self.common_area.iter().sum::<f64>()
+        // 0.0 + …: an empty f64 sum is −0.0.
+        0.0 + self.cell_area.iter().sum::<f64>() + self.common_area.iter().sum::<f64>()
+    }
+
+    /// Whether the interiors of two guaranteed regions overlap: some sub-arc lies strictly inside
+    /// another region, or two agents share one footprint. Tangent regions do not overlap.
+    pub fn regions_overlap(&self) -> bool {
+        let arr = &self.arrangement;
+        arr.curves.iter().any(|c| c.owners.len() > 1)
+            || (0..arr.edges.len()).any(|e| {
+                arr.curves[arr.edges[e].curve].region_edge.is_none() && !arr.inside(e).is_empty()
+            })
+    }
+
+    /// Whether every guaranteed region lies in Ω (touching ∂Ω from inside allowed).
+    pub fn regions_inside(&self) -> bool {
+        let arr = &self.arrangement;
+        arr.edges.iter().all(|e| e.placement != Placement::Outside)
     }
 
     /// The label on the left of a half-edge.

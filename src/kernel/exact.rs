@@ -3,7 +3,6 @@
 //! exact comparison. The decision procedure is in proofs/intersection.md ("The exact path").
 
 use rug::Rational;
-use rug::ops::Pow;
 use std::cmp::Ordering;
 use std::sync::Arc;
 
@@ -361,8 +360,8 @@ pub(crate) fn isolate_real_roots(p: &[Rational]) -> Vec<RealAlg> {
     out
 }
 
-/// The smallest dyadic rational ≥ |x|·2^-60, used as a refinement width relative to magnitude.
+/// A refinement width relative to magnitude: max(1, |x|)·2⁻⁶⁰.
 pub(crate) fn relative_width(x: &Rational) -> Rational {
     let mag = Rational::from(x.abs_ref()).max(Rational::from(1));
-    mag / Rational::from(2).pow(60u32)
+    mag * Rational::from_f64(f64::powi(2.0, -60)).expect("finite")
 }

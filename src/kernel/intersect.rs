@@ -151,32 +151,79 @@ fn fe_point(p: &[Fe; 2]) -> ([f64; 2], f64) {
     ([p[0].v, p[1].v], (p[0].e + p[1].e) * (1.0 + SLACK))
 }
 
+/// Certified bounds `(σ_min, σ_max)` on the singular values of M: the ellipse lies in the disc
+/// of radius σ_max about its centre and contains the disc of radius σ_min. With F = |M|²_F and
+/// D = det M, σ_max² = (F + √(F² − 4D²))/2 and σ_min = D/σ_max; F and D carry `Fe` bounds (D
+/// may cancel), and 10⁻¹² of relative slack covers the few roundings after them.
+fn radii(e: &Ellipse) -> (f64, f64) {
+    let m = e.matrix().map(|r| r.map(Fe::exact));
+    let f = m
+        .iter()
+        .flatten()
+        .fold(Fe::exact(0.0), |acc, v| acc.add(&v.square()));
+    let d = m[0][0].mul(&m[1][1]).sub(&m[0][1].mul(&m[1][0]));
+    let (f_hi, d_lo) = (f.v + f.e, (d.v - d.e).max(0.0));
+    let disc = (f_hi * f_hi - 4.0 * d_lo * d_lo).max(0.0) * (1.0 + 1e-12);
+    let smax = (0.5 * (f_hi + disc.sqrt())).sqrt() * (1.0 + 1e-12);
+    (d_lo / smax * (1.0 - 1e-12), smax)
+}
+
+/// Disjoint or nested by bounding and inscribed discs alone, when the discs decide it.
+fn disc_relation(a: &Ellipse, b: &Ellipse) -> Option<EllipseRelation> {
+    let ((amin, amax), (bmin, bmax)) = (radii(a), radii(b));
+    let (ca, cb) = (a.center(), b.center());
+    let dist = (ca[0] - cb[0]).hypot(ca[1] - cb[1]);
+    let (lo, hi) = (dist * (1.0 - 1e-12), dist * (1.0 + 1e-12));
+    if lo > amax + bmax {
+        Some(EllipseRelation::Disjoint)
+    } else if hi + amax < bmin {
+        Some(EllipseRelation::FirstInsideSecond)
+    } else if hi + bmax < amin {
+        Some(EllipseRelation::SecondInsideFirst)
+    } else {
+        None
+    }
+}
+
 /// The filter for two ellipses; `None` hands over to the exact path.
 pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseIntersection> {
+    if let Some(relation) = disc_relation(a, b) {
+        return Some(EllipseIntersection {
+            relation,
+            points: Vec::new(),
+            filtered: true,
+        });
+    }
     let coeffs = quartic::<Fe>(a, b);
     let roots = certified_real_roots(&coeffs)?;
     let (ca, cb) = (Curve::Ellipse(*a), Curve::Ellipse(*b));
-    let mut found = Vec::with_capacity(roots.len());
-    for r in &roots {
-        let ka = key_from_t(r.t, r.rad)?;
-        let p = ellipse_point_fe(a, r.t, r.rad)?;
-        found.push((ka, key_from_point(b, &p)?, fe_point(&p)));
-    }
+    let roots = roots.as_slice();
     // Roots come increasing in t, hence in key on A; the keys on B must be isolating too.
-    let keys_a: Vec<_> = found.iter().map(|f| f.0).collect();
-    let mut keys_b: Vec<_> = found.iter().map(|f| f.1).collect();
-    keys_b.sort_by(|x, y| x.2.total_cmp(&y.2));
-    if !disjoint_sorted(&keys_a) || !disjoint_sorted(&keys_b) {
+    let mut keys_a = [(0.0, 0.0, 0.0); 4];
+    let mut keys_b = keys_a;
+    let mut pts = [([0.0; 2], 0.0); 4];
+    for (k, r) in roots.iter().enumerate() {
+        keys_a[k] = key_from_t(r.t, r.rad)?;
+        let p = ellipse_point_fe(a, r.t, r.rad)?;
+        keys_b[k] = key_from_point(b, &p)?;
+        pts[k] = fe_point(&p);
+    }
+    let n = roots.len();
+    let mut sorted_b = keys_b;
+    sorted_b[..n].sort_unstable_by(|x, y| x.2.total_cmp(&y.2));
+    if !disjoint_sorted(&keys_a[..n]) || !disjoint_sorted(&sorted_b[..n]) {
         return None;
     }
-    let points = found
-        .into_iter()
-        .map(|(ka, kb, (point, point_error))| IntersectionPoint {
-            on_first: Param::filtered(ka.0, ka.1, ka.2, PairSource { on: ca, other: cb }),
-            on_second: Param::filtered(kb.0, kb.1, kb.2, PairSource { on: cb, other: ca }),
-            point,
-            point_error,
-            multiplicity: 1,
+    let points = (0..n)
+        .map(|k| {
+            let (ka, kb, (point, point_error)) = (keys_a[k], keys_b[k], pts[k]);
+            IntersectionPoint {
+                on_first: Param::filtered(ka.0, ka.1, ka.2, PairSource { on: ca, other: cb }),
+                on_second: Param::filtered(kb.0, kb.1, kb.2, PairSource { on: cb, other: ca }),
+                point,
+                point_error,
+                multiplicity: 1,
+            }
         })
         .collect::<Vec<_>>();
     let relation = if points.is_empty() {
@@ -354,10 +401,11 @@ fn exact_point(curve: &Curve, x: &ExactParam) -> ([f64; 2], f64) {
 /// A rational parameter of `on` that is not a root of its pair polynomial with `other`, and the
 /// sign of that polynomial there (negative: inside `other` when it is an ellipse).
 fn exact_sample_sign(on: &Curve, other: &Curve) -> i8 {
-    let full = polys::pair_poly::<Rational>(on, other);
+    let poly = polys::pair_poly::<Rational>(on, other);
+    let full = poly.as_slice();
     let candidates = [0i32, 1, -1, 2, -2, 3, -3, 5, -5, 7];
     for &k in &candidates {
-        let s = exact::sign_at(&full, &Rational::from(k));
+        let s = exact::sign_at(full, &Rational::from(k));
         if s != 0 {
             return s;
         }
@@ -549,38 +597,55 @@ fn side_from_sign(of: &Curve, s: i8) -> Side {
     }
 }
 
-/// Sign of the pair polynomial of `(on, of)` at `at`, by the filter.
-pub(crate) fn side_filter(on: &Curve, at: &Sample, of: &Curve) -> Option<Side> {
-    let coeffs = polys::pair_poly::<Fe>(on, of);
-    let value = match (on, at) {
-        (_, Sample::Exact(_)) => return None,
-        (Curve::Ellipse(_), Sample::Infinity) => *coeffs.last().expect("non-empty"),
-        (Curve::Ellipse(_), Sample::Key(k)) if k.abs() <= 1.0 => {
-            polys::eval(&coeffs, &Fe::exact(*k))
+/// The point of `on` at sample `at` in homogeneous `Fe` coordinates, when the filter can use it.
+pub(crate) fn sample_fe(on: &Curve, at: &Sample) -> Option<([Fe; 2], Fe)> {
+    Some(match (on, at) {
+        (_, Sample::Exact(_)) | (Curve::Segment(_), Sample::Infinity) => return None,
+        (Curve::Ellipse(e), Sample::Infinity) => polys::ellipse_point_h(e, &Fe::exact(0.0), false),
+        (Curve::Ellipse(e), Sample::Key(k)) if k.abs() <= 1.0 => {
+            polys::ellipse_point_h(e, &Fe::exact(*k), true)
         }
-        (Curve::Ellipse(_), Sample::Key(k)) => {
+        (Curve::Ellipse(e), Sample::Key(k)) => {
             let s = if *k > 0.0 { 2.0 - k } else { -2.0 - k };
-            polys::eval_reversed(&coeffs, &Fe::exact(s))
+            polys::ellipse_point_h(e, &Fe::exact(s), false)
         }
-        (Curve::Segment(_), Sample::Key(s)) => polys::eval(&coeffs, &Fe::exact(*s)),
-        (Curve::Segment(_), Sample::Infinity) => return None,
+        (Curve::Segment(seg), Sample::Key(s)) => {
+            let (p, q) = (seg.start().map(Fe::exact), seg.end().map(Fe::exact));
+            let s = Fe::exact(*s);
+            (
+                [0, 1].map(|k| p[k].add(&q[k].sub(&p[k]).mul(&s))),
+                Fe::exact(1.0),
+            )
+        }
+    })
+}
+
+/// The side of `of` at a prepared sample point, by the filter: the implicit (or line) form of
+/// `of` in homogeneous coordinates has the sign of the pair polynomial there, at a fraction of
+/// its cost.
+pub(crate) fn side_filter(point: &([Fe; 2], Fe), of: &Curve) -> Option<Side> {
+    let (x, w) = point;
+    let value = match of {
+        Curve::Ellipse(e) => polys::implicit_h(e, x, w),
+        Curve::Segment(s) => polys::line_h(s, x, w),
     };
     value.sign().map(|s| side_from_sign(of, s))
 }
 
 /// Sign of the pair polynomial of `(on, of)` at `at`, exactly.
 pub(crate) fn side_exact(on: &Curve, at: &Sample, of: &Curve) -> Side {
-    let coeffs = polys::pair_poly::<Rational>(on, of);
+    let poly = polys::pair_poly::<Rational>(on, of);
+    let coeffs = poly.as_slice();
     let s = match at {
         Sample::Infinity => coeffs.last().expect("non-empty").cmp0() as i8,
-        Sample::Exact(x) => exact::sign_at(&coeffs, x),
+        Sample::Exact(x) => exact::sign_at(coeffs, x),
         Sample::Key(k) => {
             let x = if matches!(on, Curve::Ellipse(_)) {
                 key_to_param(*k)
             } else {
                 Rational::from_f64(*k).expect("finite")
             };
-            exact::sign_at(&coeffs, &x)
+            exact::sign_at(coeffs, &x)
         }
     };
     side_from_sign(of, s)

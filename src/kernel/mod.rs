@@ -115,6 +115,14 @@ fn bump(cells: &[Cell<u64>; 2], exact: bool) {
     c.set(c.get() + 1);
 }
 
+/// A sample point of a curve prepared for repeated side tests ([`Kernel::side_at`]).
+#[derive(Debug, Clone)]
+pub struct SamplePoint {
+    on: Curve,
+    at: Sample,
+    fe: Option<([fe::Fe; 2], fe::Fe)>,
+}
+
 /// The kernel: predicates and constructions on ellipses and segments, with counters. One per
 /// thread; cheap to create.
 #[derive(Debug, Default)]
@@ -241,14 +249,31 @@ impl Kernel {
 
     /// Which side of `of` the point of `on` at parameter `at` lies on.
     pub fn side(&self, on: &Curve, at: &Sample, of: &Curve) -> Side {
-        if !self.exact_only {
-            if let Some(s) = intersect::side_filter(on, at, of) {
-                bump(&self.counters.side, false);
-                return s;
-            }
+        self.side_at(&self.sample_point(on, at), of)
+    }
+
+    /// The point of `on` at `at`, prepared once for side tests against several curves.
+    pub fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
+        let fe = if self.exact_only {
+            None
+        } else {
+            intersect::sample_fe(on, at)
+        };
+        SamplePoint {
+            on: *on,
+            at: at.clone(),
+            fe,
+        }
+    }
+
+    /// Which side of `of` a prepared sample point lies on.
+    pub fn side_at(&self, p: &SamplePoint, of: &Curve) -> Side {
+        if let Some(s) = p.fe.as_ref().and_then(|x| intersect::side_filter(x, of)) {
+            bump(&self.counters.side, false);
+            return s;
         }
         bump(&self.counters.side, true);
-        intersect::side_exact(on, at, of)
+        intersect::side_exact(&p.on, &p.at, of)
     }
 
     /// Which side of `of` the point `p` (exact coordinates) lies on: inside, on or outside an
@@ -265,7 +290,7 @@ impl Kernel {
     }
 
     /// The point of `on` at a sample parameter, in floating point.
-    pub fn sample_point(&self, on: &Curve, at: &Sample) -> [f64; 2] {
+    pub fn sample_coords(&self, on: &Curve, at: &Sample) -> [f64; 2] {
         match (on, at) {
             (Curve::Ellipse(e), Sample::Infinity) => e.point(std::f64::consts::PI),
             (Curve::Ellipse(e), Sample::Key(k)) => e.point(key_to_angle(*k)),

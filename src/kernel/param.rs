@@ -196,9 +196,17 @@ impl Param {
         }
     }
 
-    /// The rational parameter `x` (t on an ellipse, s on a segment).
-    pub(crate) fn rational(x: Rational, on_ellipse: bool) -> Param {
-        Param::from_exact(ExactParam::Finite(RealAlg::rational(x)), on_ellipse)
+    /// The exact segment parameter `s` (an `f64`, so exactly dyadic), e.g. an end point; its
+    /// exact value is built only if a comparison ever needs it.
+    pub(crate) fn segment_point(s: f64) -> Param {
+        Param {
+            lo: s,
+            hi: s,
+            key: s,
+            on_ellipse: false,
+            source: None,
+            exact: OnceLock::new(),
+        }
     }
 
     /// The certified key enclosure `[lo, hi]`: the exact key lies in it.
@@ -234,10 +242,16 @@ impl Param {
     pub(crate) fn exact_value(&self) -> Arc<ExactParam> {
         self.exact
             .get_or_init(|| {
-                let src = self
-                    .source
-                    .expect("a parameter without exact value has a source");
-                let poly = exact::trim(pair_poly::<Rational>(&src.on, &src.other));
+                let Some(src) = self.source else {
+                    // A dyadic parameter whose exact value was not built yet.
+                    let x = Rational::from_f64(self.lo).expect("finite");
+                    return Arc::new(ExactParam::Finite(RealAlg::rational(x)));
+                };
+                let poly = exact::trim(
+                    pair_poly::<Rational>(&src.on, &src.other)
+                        .as_slice()
+                        .to_vec(),
+                );
                 let sqf = Arc::new(exact::squarefree_part(&poly));
                 let (lo, hi) = if self.on_ellipse {
                     (key_to_param(self.lo), key_to_param(self.hi))

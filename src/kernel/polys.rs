@@ -62,16 +62,45 @@ fn add2<R: Ring>(a: &[R; 2], b: &[R; 2]) -> [R; 2] {
 
 /// G_E(p) = |N(p − c)|² − D².
 pub(crate) fn implicit<R: Ring>(e: &Ellipse, p: &[R; 2]) -> R {
+    implicit_h(e, p, &R::from_f64(1.0))
+}
+
+/// G_E(X/w)·w² = |N(X − c·w)|² − D²w²: the implicit form at a point in homogeneous coordinates,
+/// whose sign is that of G_E at X/w.
+pub(crate) fn implicit_h<R: Ring>(e: &Ellipse, x: &[R; 2], w: &R) -> R {
     let e = lift::<R>(e);
-    let y = matvec(&e.n, &sub2(p, &e.c));
-    dot(&y, &y).sub(&e.d.square())
+    let y = matvec(&e.n, &sub2(x, &[e.c[0].mul(w), e.c[1].mul(w)]));
+    dot(&y, &y).sub(&e.d.mul(w).square())
 }
 
 /// L_S(p) = F × (p − P).
 pub(crate) fn line<R: Ring>(s: &Segment, p: &[R; 2]) -> R {
+    line_h(s, p, &R::from_f64(1.0))
+}
+
+/// L_S(X/w)·w = F × (X − P·w).
+pub(crate) fn line_h<R: Ring>(s: &Segment, x: &[R; 2], w: &R) -> R {
     let pp = s.start().map(R::from_f64);
     let f = sub2(&s.end().map(R::from_f64), &pp);
-    cross(&f, &sub2(p, &pp))
+    cross(&f, &sub2(x, &[pp[0].mul(w), pp[1].mul(w)]))
+}
+
+/// The point of ellipse `e` at chart parameter `w` in homogeneous coordinates `(X, 1 + w²)`:
+/// X = c(1 + w²) + M(±(1 − w²), 2w), `+` in the chart t (|t| ≤ 1), `−` in the chart s = 1/t.
+pub(crate) fn ellipse_point_h<R: Ring>(e: &Ellipse, w: &R, chart_t: bool) -> ([R; 2], R) {
+    let one = R::from_f64(1.0);
+    let w2 = w.square();
+    let den = one.add(&w2);
+    let cos = if chart_t { one.sub(&w2) } else { w2.sub(&one) };
+    let sin = w.double();
+    let e = lift::<R>(e);
+    let x = [0, 1].map(|k| {
+        e.c[k]
+            .mul(&den)
+            .add(&e.m[k][0].mul(&cos))
+            .add(&e.m[k][1].mul(&sin))
+    });
+    (x, den)
 }
 
 /// The quartic P_AB(t) = G_B(p_A(t))·(1 + t²)².
@@ -132,27 +161,34 @@ pub(crate) fn line_on_line<R: Ring>(s: &Segment, t: &Segment) -> [R; 2] {
     [cross(&tf, &sub2(&pp, &tp)), cross(&tf, &f)]
 }
 
-/// The pair polynomial of `(on, other)` in `on`'s parameter (see the module documentation).
-pub(crate) fn pair_poly<R: Ring>(on: &Curve, other: &Curve) -> Vec<R> {
-    match (on, other) {
-        (Curve::Ellipse(a), Curve::Ellipse(b)) => quartic(a, b).to_vec(),
-        (Curve::Ellipse(a), Curve::Segment(s)) => line_on_ellipse(a, s).to_vec(),
-        (Curve::Segment(s), Curve::Ellipse(a)) => ellipse_on_line(s, a).to_vec(),
-        (Curve::Segment(s), Curve::Segment(t)) => line_on_line(s, t).to_vec(),
+/// At most five coefficients, from the constant term up, without allocating.
+#[derive(Debug, Clone)]
+pub(crate) struct Coeffs<R> {
+    c: [R; 5],
+    len: usize,
+}
+
+impl<R: Ring> Coeffs<R> {
+    fn from_slice(v: &[R]) -> Self {
+        let zero = R::from_f64(0.0);
+        Coeffs {
+            c: std::array::from_fn(|k| v.get(k).cloned().unwrap_or_else(|| zero.clone())),
+            len: v.len(),
+        }
+    }
+
+    /// The coefficients, the nominal degree's included even if zero.
+    pub fn as_slice(&self) -> &[R] {
+        &self.c[..self.len]
     }
 }
 
-/// Horner evaluation.
-pub(crate) fn eval<R: Ring>(coeffs: &[R], x: &R) -> R {
-    let mut it = coeffs.iter().rev();
-    let first = it.next().cloned().unwrap_or_else(|| R::from_f64(0.0));
-    it.fold(first, |acc, c| acc.mul(x).add(c))
-}
-
-/// Evaluation of the reversed polynomial, Σ c_k s^(d − k) with d = len − 1: the pair polynomial
-/// of an ellipse in the chart s = 1/t, multiplied by s^d.
-pub(crate) fn eval_reversed<R: Ring>(coeffs: &[R], s: &R) -> R {
-    let mut it = coeffs.iter();
-    let first = it.next().cloned().unwrap_or_else(|| R::from_f64(0.0));
-    it.fold(first, |acc, c| acc.mul(s).add(c))
+/// The pair polynomial of `(on, other)` in `on`'s parameter (see the module documentation).
+pub(crate) fn pair_poly<R: Ring>(on: &Curve, other: &Curve) -> Coeffs<R> {
+    match (on, other) {
+        (Curve::Ellipse(a), Curve::Ellipse(b)) => Coeffs::from_slice(&quartic(a, b)),
+        (Curve::Ellipse(a), Curve::Segment(s)) => Coeffs::from_slice(&line_on_ellipse(a, s)),
+        (Curve::Segment(s), Curve::Ellipse(a)) => Coeffs::from_slice(&ellipse_on_line(s, a)),
+        (Curve::Segment(s), Curve::Segment(t)) => Coeffs::from_slice(&line_on_line(s, t)),
+    }
 }

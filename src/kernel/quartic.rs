@@ -62,6 +62,20 @@ impl C {
     }
 }
 
+/// Up to four certified roots, increasing, without allocating.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Roots {
+    roots: [Isolated; 4],
+    len: usize,
+}
+
+impl Roots {
+    /// The roots as a slice.
+    pub fn as_slice(&self) -> &[Isolated] {
+        &self.roots[..self.len]
+    }
+}
+
 /// A certified simple real root: exactly one root of every polynomial in the coefficient box lies
 /// in `[t − rad, t + rad]`, and it is real.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -200,7 +214,7 @@ const SLACK: f64 = 1.0 / 1_099_511_627_776.0; // 2^-40
 /// Certifies the real roots of the quartic whose exact coefficients lie in the boxes `c`
 /// (`c[k]` multiplies t^k). Returns them increasing, or `None` when the filter cannot decide
 /// (a multiple or clustered root, a leading coefficient not certified non-zero, overflow).
-pub(crate) fn certified_real_roots(c: &[Fe; 5]) -> Option<Vec<Isolated>> {
+pub(crate) fn certified_real_roots(c: &[Fe; 5]) -> Option<Roots> {
     let lead = c[4].mig();
     if !(lead > 0.0) {
         return None;
@@ -215,22 +229,35 @@ pub(crate) fn certified_real_roots(c: &[Fe; 5]) -> Option<Vec<Isolated>> {
             *w = C::real(polish_real(&v, w.re));
         }
     }
-    let upper: Vec<usize> = (0..4).filter(|&k| z[k].im > 0.0).collect();
-    let mut lower: Vec<usize> = (0..4).filter(|&k| z[k].im < 0.0).collect();
-    if upper.len() != lower.len() {
+    let (mut upper, mut lower) = ([usize::MAX; 4], [usize::MAX; 4]);
+    let (mut n_upper, mut n_lower) = (0, 0);
+    for k in 0..4 {
+        if z[k].im > 0.0 {
+            upper[n_upper] = k;
+            n_upper += 1;
+        } else if z[k].im < 0.0 {
+            lower[n_lower] = k;
+            n_lower += 1;
+        }
+    }
+    if n_upper != n_lower {
         return None;
     }
-    for &i in &upper {
+    for &i in &upper[..n_upper] {
         let zi = polish(&v, z[i]);
         let conj = C {
             re: zi.re,
             im: -zi.im,
         };
-        let (pos, _) = lower
-            .iter()
-            .enumerate()
-            .min_by(|x, y| z[*x.1].sub(conj).abs().total_cmp(&z[*y.1].sub(conj).abs()))?;
-        let j = lower.swap_remove(pos);
+        let pos = (0..n_lower).min_by(|&x, &y| {
+            z[lower[x]]
+                .sub(conj)
+                .abs()
+                .total_cmp(&z[lower[y]].sub(conj).abs())
+        })?;
+        let j = lower[pos];
+        lower[pos] = lower[n_lower - 1];
+        n_lower -= 1;
         z[i] = zi;
         z[j] = conj;
     }
@@ -281,17 +308,21 @@ pub(crate) fn certified_real_roots(c: &[Fe; 5]) -> Option<Vec<Isolated>> {
             }
         }
     }
-    let mut out = Vec::new();
+    let mut out = Roots {
+        roots: [Isolated { t: 0.0, rad: 0.0 }; 4],
+        len: 0,
+    };
     for i in 0..4 {
         if z[i].im == 0.0 {
-            out.push(Isolated {
+            out.roots[out.len] = Isolated {
                 t: z[i].re,
                 rad: rad[i],
-            });
+            };
+            out.len += 1;
         } else if !(z[i].im.abs() * (1.0 - SLACK) > rad[i]) {
             return None;
         }
     }
-    out.sort_by(|a, b| a.t.total_cmp(&b.t));
+    out.roots[..out.len].sort_unstable_by(|a, b| a.t.total_cmp(&b.t));
     Some(out)
 }
