@@ -300,8 +300,8 @@ impl Arrangement {
             paired.push((ci, cj));
             col.add(ci, cj, x.points);
         }
-        for c in 0..n_ell {
-            let Curve::Ellipse(e) = curves[c].curve else {
+        for (c, curve) in curves.iter().enumerate().take(n_ell) {
+            let Curve::Ellipse(e) = curve.curve else {
                 unreachable!()
             };
             for (k, s) in edges_in.iter().enumerate() {

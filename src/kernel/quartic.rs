@@ -231,11 +231,11 @@ pub(crate) fn certified_real_roots(c: &[Fe; 5]) -> Option<Roots> {
     }
     let (mut upper, mut lower) = ([usize::MAX; 4], [usize::MAX; 4]);
     let (mut n_upper, mut n_lower) = (0, 0);
-    for k in 0..4 {
-        if z[k].im > 0.0 {
+    for (k, w) in z.iter().enumerate() {
+        if w.im > 0.0 {
             upper[n_upper] = k;
             n_upper += 1;
-        } else if z[k].im < 0.0 {
+        } else if w.im < 0.0 {
             lower[n_lower] = k;
             n_lower += 1;
         }
