@@ -13,7 +13,7 @@ use std::path::{Path, PathBuf};
 use std::process::Output;
 
 mod cli;
-use cli::{data, ptzcov, scratch};
+use cli::{data, keys, ptzcov, scratch};
 
 /// Runs a command that must succeed silently on stderr and returns its stdout.
 fn success(args: &[&Path]) -> Vec<u8> {
@@ -33,17 +33,6 @@ fn eval_json(scenario: &Path) -> Value {
 fn eval_svg(scenario: &Path, out: &Path) -> String {
     success(&[Path::new("eval"), scenario, Path::new("--svg"), out]);
     std::fs::read_to_string(out).expect("the SVG was written")
-}
-
-fn keys(v: &Value) -> Vec<&str> {
-    let mut k: Vec<&str> = v
-        .as_object()
-        .expect("an object")
-        .keys()
-        .map(String::as_str)
-        .collect();
-    k.sort_unstable();
-    k
 }
 
 fn num(v: &Value) -> f64 {
@@ -93,8 +82,18 @@ fn assert_report_consistent(report: &Value, swarm: &Swarm, masses: bool) {
     let commons = report["common_regions"].as_array().expect("common regions");
     assert_eq!(agents.len(), swarm.agents.len());
     let (mut covered, mut h) = (0.0, 0.0);
+    // The gradient, neighbour and local fields are checked in tests/cli_gradient.rs.
+    let gradient_keys = [
+        "gradient",
+        "gradient_left",
+        "gradient_right",
+        "local",
+        "neighbors",
+    ];
     for a in agents {
-        assert_eq!(keys(a), agent_keys);
+        let mut own = keys(a);
+        own.retain(|k| !gradient_keys.contains(k));
+        assert_eq!(own, agent_keys);
         let (area, pieces) = (
             num(&a["cell_area"]),
             a["cell_pieces"].as_u64().expect("pieces"),

@@ -596,7 +596,17 @@ fn eval_needs_an_output_and_help_lists_the_commands() {
         .take_while(|l| !l.is_empty())
         .filter_map(|l| l.split_whitespace().next())
         .collect();
-    assert_eq!(commands, ["eval", "arrangement", "help"]);
+    assert_eq!(
+        commands,
+        [
+            "eval",
+            "arrangement",
+            "check-gradient",
+            "simulate",
+            "reproduce",
+            "help"
+        ]
+    );
 }
 
 #[test]

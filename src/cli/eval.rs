@@ -3,11 +3,13 @@
 
 use super::Failure;
 use super::arrangement::ArrangementSize;
-use crate::coverage::{Loop, Partition, Swarm};
+use crate::coverage::local::local_view;
+use crate::coverage::{Loop, Partition, STATE_NAMES, Swarm, gradient, neighbors};
 use crate::kernel::{Counters, Kernel};
-use crate::{io, plot};
+use crate::plot;
 use clap::{ArgGroup, Args};
 use serde::Serialize;
+use serde::ser::{SerializeMap, Serializer};
 use std::path::PathBuf;
 
 /// Arguments of `ptzcov eval`.
@@ -18,7 +20,9 @@ pub struct EvalArgs {
     pub scenario: PathBuf,
     /// Print the objective H, the areas of Ω, its covered part and the neutral region, each
     /// agent's model values (quality, semi-axes, centre, guaranteed semi-axes) with its cell's
-    /// area and number of pieces, the common regions, and the arrangement's size, as JSON.
+    /// area and number of pieces, its gradient of H (and both one-sided derivatives where H has a
+    /// kink), its neighbours and what its own computation needed, the common regions, and the
+    /// arrangement's size, as JSON.
     #[arg(long)]
     pub json: bool,
     /// Write an SVG drawing of the partition to FILE: the cells and common regions drawn
@@ -47,8 +51,8 @@ pub struct EvalReport {
     pub arrangement: ArrangementCounts,
 }
 
-/// One agent's model values and cell.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+/// One agent's model values, cell, gradient and neighbours.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct AgentReport {
     /// Coverage quality f_i, eq. (12).
     pub quality: f64,
@@ -68,6 +72,51 @@ pub struct AgentReport {
     /// ∫_{W_i} φ; given unless φ ≡ 1.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cell_mass: Option<f64>,
+    /// ∂H/∂X_i as the control law uses it: where H has a kink, the one-sided derivative of
+    /// steepest ascent, component by component (0 if neither side ascends).
+    pub gradient: StateVector,
+    /// The right derivative, given only where H is not differentiable in this agent's states.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gradient_right: Option<StateVector>,
+    /// The left derivative, given only where H is not differentiable in this agent's states.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gradient_left: Option<StateVector>,
+    /// N_i (eq. 21): the agents whose guaranteed regions meet this agent's, increasing.
+    pub neighbors: Vec<usize>,
+    /// The agent's own computation of its cell, share and gradient.
+    pub local: LocalReport,
+}
+
+/// A vector over one agent's six states, e.g. a derivative of H, written as
+/// `{"x": …, "y": …, "z": …, "theta": …, "h": …, "delta": …}`.
+///
+/// ```
+/// use ptzcov::cli::eval::StateVector;
+/// let json = serde_json::to_string(&StateVector([1.0, 2.0, 3.0, 4.0, 5.0, 0.5])).unwrap();
+/// assert_eq!(json, r#"{"x":1.0,"y":2.0,"z":3.0,"theta":4.0,"h":5.0,"delta":0.5}"#);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StateVector(pub [f64; 6]);
+
+impl Serialize for StateVector {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(6))?;
+        for (name, v) in STATE_NAMES.iter().zip(&self.0) {
+            map.serialize_entry(name, v)?;
+        }
+        map.end()
+    }
+}
+
+/// What one agent's computation from its own and its neighbours' states alone gives (the remark
+/// after eq. 17).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct LocalReport {
+    /// How many neighbours' states it needed.
+    pub neighbors_needed: usize,
+    /// Its share of H: f_i ∫_{W_i} φ plus an equal part of each common region it ties in; the
+    /// shares add up to H.
+    pub share: f64,
 }
 
 /// One common region W_c^l, eq. (16).
@@ -96,17 +145,23 @@ pub struct ArrangementCounts {
 
 impl EvalReport {
     /// The report for the current states of `swarm`, its partition `p` and the partition's
-    /// boundary loops `loops`. Panics if `p` was built for a swarm of other agents.
-    pub fn new(swarm: &Swarm, p: &Partition, loops: &[Loop]) -> Self {
+    /// boundary loops `loops`; `kernel` computes each agent's local view. Panics if `p` was built
+    /// for a swarm of other agents.
+    pub fn new(swarm: &Swarm, p: &Partition, loops: &[Loop], kernel: &Kernel) -> Self {
         let masses = swarm.density.constant() != Some(1.0);
         let mass = |m: &[f64], k: usize| masses.then(|| m[k]);
         let pieces = p.cell_pieces(loops);
+        let gradients = gradient(p, swarm);
+        let mut neighbors = neighbors(p);
         let agents = swarm
             .agents
             .iter()
             .enumerate()
             .map(|(i, agent)| {
                 let f = agent.footprint();
+                let g = &gradients[i];
+                let kink = |side| (!g.differentiable()).then_some(StateVector(side));
+                let local = local_view(swarm, i, kernel);
                 AgentReport {
                     quality: p.quality[i],
                     a: f.a,
@@ -116,6 +171,14 @@ impl EvalReport {
                     cell_area: p.cell_area[i],
                     cell_pieces: pieces[i],
                     cell_mass: mass(&p.cell_mass, i),
+                    gradient: StateVector(g.value),
+                    gradient_right: kink(g.right),
+                    gradient_left: kink(g.left),
+                    neighbors: std::mem::take(&mut neighbors[i]),
+                    local: LocalReport {
+                        neighbors_needed: local.neighbors.len(),
+                        share: local.share,
+                    },
                 }
             })
             .collect();
@@ -150,22 +213,20 @@ impl EvalReport {
 /// (atomically), then prints the JSON. Nothing is printed or written unless everything before
 /// it succeeded.
 pub fn run(args: &EvalArgs) -> Result<(), Failure> {
-    let scenario = io::load_scenario(&args.scenario)
-        .map_err(|e| Failure::bad_input(e.problems.iter().map(ToString::to_string).collect()))?;
+    let scenario = super::load(&args.scenario)?;
     let swarm = &scenario.swarm;
     let kernel = Kernel::new();
     let partition = Partition::new(swarm, &kernel);
     let loops = partition.loops(&kernel);
     let json = if args.json {
-        Some(super::to_json(&EvalReport::new(swarm, &partition, &loops))?)
+        let report = EvalReport::new(swarm, &partition, &loops, &kernel);
+        Some(super::to_json(&report)?)
     } else {
         None
     };
     if let Some(path) = &args.svg {
-        let svg = plot::partition::draw(swarm, &partition, &loops)
-            .map_err(|e| Failure::bad_input(vec![format!("cannot draw the scenario: {e}")]))?;
-        io::write_atomic(path, svg.as_bytes())
-            .map_err(|e| Failure::output(format!("cannot write {}: {e}", path.display())))?;
+        let svg = super::drawn(plot::partition::draw(swarm, &partition, &loops))?;
+        super::write(path, svg.as_bytes())?;
     }
     match json {
         Some(text) => super::print(&text),

@@ -1,18 +1,27 @@
-//! The `ptzcov` command line. Exit codes: 0 success, 1 an output could not be written, 2 bad
-//! input (the scenario or the command line); every error goes to stderr, one line per problem,
-//! and nothing goes to stdout.
+//! The `ptzcov` command line. Exit codes: 0 success, 1 an output could not be written (or, for
+//! `check-gradient`, the check failed), 2 bad input (the scenario or the command line); every
+//! error goes to stderr, one line per problem, and nothing goes to stdout.
 
 pub mod arrangement;
+pub mod check_gradient;
 pub mod eval;
+pub mod job;
+pub mod reproduce;
+pub mod simulate;
 
+use crate::plot::PlotError;
+use crate::scenario::Scenario;
 use clap::{Parser, Subcommand};
 use serde::Serialize;
 use std::io::Write;
+use std::path::Path;
 
 /// Exit code for bad input: an invalid scenario or command line (clap uses it too).
 pub const EXIT_BAD_INPUT: i32 = 2;
 /// Exit code when an output file or stdout could not be written.
 pub const EXIT_OUTPUT_FAILED: i32 = 1;
+/// Exit code of `check-gradient` when some component is outside the tolerance.
+pub const EXIT_CHECK_FAILED: i32 = 1;
 
 /// ptzcov: exact geometry for the coverage control law of PTZ-camera swarms under positional
 /// uncertainty.
@@ -28,12 +37,22 @@ pub struct Cli {
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// Evaluate the model at a scenario's agent states: each agent's quality f_i, sensing
-    /// ellipse and guaranteed region, and the partition into cells, common regions and the
-    /// neutral region with its areas and the objective H.
+    /// ellipse and guaranteed region, gradient of H and neighbours, and the partition into
+    /// cells, common regions and the neutral region with its areas and the objective H.
     Eval(eval::EvalArgs),
     /// Build the arrangement of a list of ellipses and print its vertex, edge and face counts
     /// and the build time.
     Arrangement(arrangement::ArrangementArgs),
+    /// Check the analytic gradient of H against Richardson-extrapolated finite differences of the
+    /// exact H, for every agent and state; exit code 1 if some component is outside the
+    /// tolerance.
+    CheckGradient(check_gradient::CheckGradientArgs),
+    /// Simulate a scenario under the control law and write its trajectory, H(t), final state,
+    /// summary and figures into a folder.
+    Simulate(simulate::SimulateArgs),
+    /// Run the paper's two case studies with PTZ and with downward-facing cameras, write each
+    /// run's files and the H(t) figures, and print a table of the results.
+    Reproduce(reproduce::ReproduceArgs),
 }
 
 /// A failed command: its exit code and its messages, one line each.
@@ -60,6 +79,32 @@ impl Failure {
             code: EXIT_OUTPUT_FAILED,
             messages: vec![message],
         }
+    }
+}
+
+/// Reads and validates a scenario; every problem is a bad-input message.
+fn load(path: &Path) -> Result<Scenario, Failure> {
+    crate::io::load_scenario(path)
+        .map_err(|e| Failure::bad_input(e.problems.iter().map(ToString::to_string).collect()))
+}
+
+/// A drawing, or the failure to draw it.
+fn drawn(svg: Result<String, PlotError>) -> Result<String, Failure> {
+    svg.map_err(|e| Failure::bad_input(vec![format!("cannot draw the scenario: {e}")]))
+}
+
+/// Writes `bytes` to `path` atomically.
+fn write(path: &Path, bytes: &[u8]) -> Result<(), Failure> {
+    crate::io::write_atomic(path, bytes)
+        .map_err(|e| Failure::output(format!("cannot write {}: {e}", path.display())))
+}
+
+/// Parses a command-line number that must be positive and finite (tolerances, times).
+fn positive_finite(text: &str) -> Result<f64, String> {
+    match text.parse::<f64>() {
+        Ok(v) if v.is_finite() && v > 0.0 => Ok(v),
+        Ok(_) => Err(format!("{text} is not a positive finite number")),
+        Err(e) => Err(format!("`{text}` is not a number: {e}")),
     }
 }
 
@@ -91,6 +136,9 @@ pub fn run() -> i32 {
     let result = match &cli.command {
         Command::Eval(args) => eval::run(args),
         Command::Arrangement(args) => arrangement::run(args),
+        Command::CheckGradient(args) => check_gradient::run(args),
+        Command::Simulate(args) => simulate::run(args),
+        Command::Reproduce(args) => reproduce::run(args),
     };
     match result {
         Ok(()) => 0,

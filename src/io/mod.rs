@@ -1,7 +1,8 @@
-//! Files: reading scenarios by extension, reading ellipse lists, and writing outputs atomically
-//! so that a failed run never leaves a partial file behind.
+//! Files: reading scenarios by extension, reading ellipse lists, the data files of a simulation
+//! run, and writing outputs atomically so that a failed run never leaves a partial file behind.
 
 pub mod ellipses;
+pub mod run;
 
 pub use ellipses::parse_ellipses;
 

@@ -1,11 +1,13 @@
 //! Drawings of a swarm in the paper's style (section V): Ω in black, the boundaries of the
 //! guaranteed sensed regions dashed red, the agents' ground positions as black dots; and, in
-//! [`partition`], the cells and common regions drawn exactly from their boundary loops.
+//! [`partition`], the cells and common regions drawn exactly from their boundary loops; in
+//! [`chart`], line charts such as H(t).
 
+pub mod chart;
 pub mod partition;
 pub mod svg;
 
-pub use svg::{PathCmd, PlotError, Style, SvgCanvas};
+pub use svg::{Anchor, PathCmd, PlotError, Style, SvgCanvas};
 
 use crate::coverage::Swarm;
 

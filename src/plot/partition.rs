@@ -140,6 +140,20 @@ pub fn label_path(p: &Partition, loops: &[Loop], label: Label) -> Vec<PathCmd> {
 /// assert_eq!(svg.matches(" A").count(), 4);
 /// ```
 pub fn draw(swarm: &Swarm, p: &Partition, loops: &[Loop]) -> Result<String, PlotError> {
+    draw_with_tracks(swarm, p, loops, &[])
+}
+
+/// Colour of the ground tracks.
+pub const TRACK_COLOR: &str = "blue";
+
+/// [`draw`] with each agent's ground track over a simulation (its positions q(t), in order) as a
+/// blue polyline over the cells, under Ω, the guaranteed ellipses and the ground positions.
+pub fn draw_with_tracks(
+    swarm: &Swarm,
+    p: &Partition,
+    loops: &[Loop],
+    tracks: &[Vec<[f64; 2]>],
+) -> Result<String, PlotError> {
     let mut canvas = SvgCanvas::new(super::frame(swarm), WIDTH_PX)?;
     let regions = (0..p.quality.len())
         .map(|i| (Label::Cell(i), CELL_FILL))
@@ -150,6 +164,9 @@ pub fn draw(swarm: &Swarm, p: &Partition, loops: &[Loop]) -> Result<String, Plot
             let style = Style::stroke("black", 1.0).filled(fill).even_odd();
             canvas.path(&cmds, &style);
         }
+    }
+    for track in tracks {
+        canvas.polyline(track, &Style::stroke(TRACK_COLOR, 1.2));
     }
     draw_model(&mut canvas, swarm);
     Ok(canvas.finish())

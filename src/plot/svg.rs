@@ -71,6 +71,17 @@ impl Style {
     }
 }
 
+/// Which point of a text its position gives, along the baseline.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Anchor {
+    /// Where the text starts.
+    Start,
+    /// Its middle.
+    Middle,
+    /// Where it ends.
+    End,
+}
+
 /// One command of a path, in world coordinates.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PathCmd {
@@ -100,6 +111,13 @@ pub enum PathCmd {
 /// Why a canvas could not be set up.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PlotError(String);
+
+impl PlotError {
+    /// An error saying `message`.
+    pub(crate) fn new(message: impl Into<String>) -> Self {
+        PlotError(message.into())
+    }
+}
 
 impl fmt::Display for PlotError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
@@ -159,12 +177,12 @@ impl SvgCanvas {
         let [xmin, ymin, xmax, ymax] = bbox;
         let (w, h) = (xmax - xmin, ymax - ymin);
         if !(w.is_finite() && h.is_finite() && w > 0.0 && h > 0.0) {
-            return Err(PlotError(format!(
+            return Err(PlotError::new(format!(
                 "the world box {bbox:?} is empty or not finite"
             )));
         }
         if !(width_px.is_finite() && width_px > 2.0 * MARGIN_PX) {
-            return Err(PlotError(format!(
+            return Err(PlotError::new(format!(
                 "a width of {width_px} px leaves no room to draw"
             )));
         }
@@ -293,10 +311,21 @@ impl SvgCanvas {
 
     /// Black text with its baseline starting at world point `at`, `size_px` high.
     pub fn text(&mut self, at: [f64; 2], size_px: f64, text: &str) {
+        self.text_anchored(at, size_px, text, Anchor::Start);
+    }
+
+    /// Black text `size_px` high on the baseline through world point `at`, which is where the
+    /// text starts, its middle or where it ends, as `anchor` says.
+    pub fn text_anchored(&mut self, at: [f64; 2], size_px: f64, text: &str, anchor: Anchor) {
         let [x, y] = self.to_screen(at);
+        let anchor = match anchor {
+            Anchor::Start => "",
+            Anchor::Middle => r#" text-anchor="middle""#,
+            Anchor::End => r#" text-anchor="end""#,
+        };
         let _ = writeln!(
             self.body,
-            r#"<text x="{}" y="{}" font-family="sans-serif" font-size="{}">{}</text>"#,
+            r#"<text x="{}" y="{}" font-family="sans-serif" font-size="{}"{anchor}>{}</text>"#,
             num(x),
             num(y),
             num(size_px),

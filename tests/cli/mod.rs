@@ -1,6 +1,9 @@
-//! Shared by the tests that run the `ptzcov` binary: the shipped data, scratch directories and
-//! the binary itself.
+//! Shared by the tests that run the `ptzcov` binary: the shipped data, scratch directories, the
+//! binary itself and the keys of its JSON objects.
+// Each test crate uses some of these.
+#![allow(dead_code)]
 
+use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -27,4 +30,42 @@ pub fn ptzcov(args: &[&Path]) -> Output {
         .args(args)
         .output()
         .expect("run ptzcov")
+}
+
+/// Runs `ptzcov` with string arguments.
+pub fn run(args: &[&str]) -> Output {
+    let paths: Vec<&Path> = args.iter().map(Path::new).collect();
+    ptzcov(&paths)
+}
+
+/// The stdout of a command that must succeed with nothing on stderr.
+pub fn success(args: &[&str]) -> String {
+    let out = run(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{args:?}: {stderr}");
+    assert!(stderr.is_empty(), "{stderr}");
+    String::from_utf8(out.stdout).expect("UTF-8 on stdout")
+}
+
+/// Runs a command that must fail as bad input: exit code 2, nothing on stdout, `error: ` lines
+/// on stderr; returns stderr.
+pub fn bad_input(args: &[&str]) -> String {
+    let out = run(args);
+    assert_eq!(out.status.code(), Some(2), "{args:?}");
+    assert!(out.stdout.is_empty(), "{args:?}");
+    let stderr = String::from_utf8(out.stderr).expect("UTF-8 on stderr");
+    assert!(stderr.starts_with("error: "), "{args:?}: {stderr}");
+    stderr
+}
+
+/// The keys of a JSON object, sorted.
+pub fn keys(v: &Value) -> Vec<&str> {
+    let mut k: Vec<&str> = v
+        .as_object()
+        .expect("an object")
+        .keys()
+        .map(String::as_str)
+        .collect();
+    k.sort_unstable();
+    k
 }

@@ -1,0 +1,300 @@
+//! One simulation run as `simulate` and `reproduce` do it: the run, then all its files in memory
+//! (written only once everything has succeeded), its summary and the table row it prints.
+
+use super::Failure;
+use crate::coverage::{AgentState, CameraMode, Partition, Swarm};
+use crate::io::run::{Trajectory, objective_csv, trajectory_csv};
+use crate::kernel::{Counters, Kernel};
+use crate::plot::Style;
+use crate::plot::chart::{Series, line_chart};
+use crate::scenario::Scenario;
+use crate::sim::{Mode, Settings, Stop, simulate};
+use clap::{Args, ValueEnum};
+use indicatif::{ProgressBar, ProgressStyle};
+use serde::Serialize;
+use std::fmt::Write;
+use std::path::Path;
+use std::time::Instant;
+
+/// How the simulator steps (see [`Mode`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum ModeArg {
+    /// Explicit steps of dt, as in the paper; steps where H decreases are counted.
+    Fixed,
+    /// A step is accepted only if H does not decrease (the step length is halved until it
+    /// does not).
+    Monotone,
+}
+
+impl From<ModeArg> for Mode {
+    fn from(m: ModeArg) -> Mode {
+        match m {
+            ModeArg::Fixed => Mode::Fixed,
+            ModeArg::Monotone => Mode::Monotone,
+        }
+    }
+}
+
+/// The options `simulate` and `reproduce` share.
+#[derive(Debug, Args)]
+pub struct RunOptions {
+    /// How the simulator steps.
+    #[arg(long, value_enum, default_value_t = ModeArg::Monotone)]
+    pub mode: ModeArg,
+    /// Simulate this long (seconds, positive) instead of the scenario's `t_final`.
+    #[arg(long, value_name = "SECONDS", value_parser = super::positive_finite)]
+    pub t_final: Option<f64>,
+    /// Do not show the progress bar (it is hidden anyway when stderr is not a terminal).
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// One run to do: a validated scenario, the case study it belongs to, and how to step.
+#[derive(Debug, Clone)]
+pub struct Job {
+    /// `"I"` or `"II"` in `reproduce`; none for `simulate`.
+    pub case: Option<&'static str>,
+    /// The scenario, whose camera mode is the run's.
+    pub scenario: Scenario,
+    /// The simulator settings: the scenario's, with the chosen mode and final time.
+    pub settings: Settings,
+}
+
+impl Job {
+    /// The job for `scenario` with `options`.
+    pub fn new(case: Option<&'static str>, scenario: Scenario, options: &RunOptions) -> Self {
+        let mut s = scenario.simulation;
+        s.t_final = options.t_final.unwrap_or(s.t_final);
+        let settings = Settings::from_scenario(&s, options.mode.into());
+        Job {
+            case,
+            scenario,
+            settings,
+        }
+    }
+
+    /// `<case>-<camera>`, e.g. `I-ptz`, or just the camera.
+    pub fn name(&self) -> String {
+        let camera = self.scenario.swarm.camera.name();
+        match self.case {
+            Some(case) => format!("{case}-{camera}"),
+            None => camera.into(),
+        }
+    }
+}
+
+/// What `reproduce` reports of one run in its `summary.json`, and the start of the run's own.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunRow {
+    /// The case study, in `reproduce`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub case: Option<&'static str>,
+    /// `"ptz"` or `"downward"`.
+    pub camera: &'static str,
+    /// `"fixed"` or `"monotone"`.
+    pub mode: &'static str,
+    /// H at the final states.
+    #[serde(rename = "final_H")]
+    pub final_h: f64,
+    /// H at the initial states.
+    #[serde(rename = "initial_H")]
+    pub initial_h: f64,
+    /// |Ω ∖ O| / |Ω| at the final states.
+    pub covered_fraction: f64,
+    /// Steps taken (recorded instants after the initial one).
+    pub steps: usize,
+    /// Steps where H decreased (0 in monotone mode).
+    pub h_decreases: usize,
+    /// Whether the final guaranteed regions overlap.
+    pub overlapping_final: bool,
+    /// Whether the final guaranteed regions all lie in Ω.
+    pub inside_region_final: bool,
+    /// Wall time of the simulation, seconds: the only value that differs between two runs.
+    pub seconds: f64,
+}
+
+/// The `summary.json` of one run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RunSummary {
+    /// What `reproduce` also reports.
+    #[serde(flatten)]
+    pub run: RunRow,
+    /// Step lengths rejected by backtracking (monotone mode).
+    pub rejected_steps: usize,
+    /// Why the run stopped: `final_time`, `converged`, `no_ascent` or `step_limit`.
+    pub stop: &'static str,
+    /// The kernel's work over the run.
+    pub kernel_counters: Counters,
+}
+
+/// A finished run: its files (name and contents), summary and H(t).
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// The files of the run's folder, in memory.
+    pub files: Vec<(&'static str, Vec<u8>)>,
+    /// What `summary.json` says.
+    pub summary: RunSummary,
+    /// The points (t, H).
+    pub objective: Vec<[f64; 2]>,
+}
+
+fn stop_name(stop: Stop) -> &'static str {
+    match stop {
+        Stop::FinalTime => "final_time",
+        Stop::Converged => "converged",
+        Stop::NoAscent => "no_ascent",
+        Stop::StepLimit => "step_limit",
+    }
+}
+
+/// A progress bar on stderr for `job`, showing simulated time against the final time; hidden
+/// when `quiet` (indicatif hides it by itself when stderr is not a terminal).
+pub fn progress_bar(job: &Job, quiet: bool) -> ProgressBar {
+    if quiet {
+        return ProgressBar::hidden();
+    }
+    let t_final = job.settings.t_final;
+    let bar = ProgressBar::new((t_final * 1000.0).round() as u64);
+    let style = ProgressStyle::with_template("{prefix:<12} [{bar:40}] {msg} ({elapsed})")
+        .map(|s| s.progress_chars("=> "));
+    if let Ok(style) = style {
+        bar.set_style(style);
+    }
+    bar.set_prefix(job.name());
+    bar.set_message(format!("t = 0/{t_final} s"));
+    bar
+}
+
+/// The swarm of `swarm` at `states`, with its partition.
+fn at_states(swarm: &Swarm, states: &[AgentState]) -> (Swarm, Partition) {
+    let mut s = swarm.clone();
+    for (a, st) in s.agents.iter_mut().zip(states) {
+        a.state = *st;
+    }
+    let p = Partition::new(&s, &Kernel::new());
+    (s, p)
+}
+
+/// A partition drawing of `swarm` with `tracks`.
+fn figure(swarm: &Swarm, p: &Partition, tracks: &[Vec<[f64; 2]>]) -> Result<Vec<u8>, Failure> {
+    let loops = p.loops(&Kernel::new());
+    let svg = crate::plot::partition::draw_with_tracks(swarm, p, &loops, tracks);
+    Ok(super::drawn(svg)?.into_bytes())
+}
+
+/// Runs `job` and makes its files: `trajectory.csv`, `trajectory.json`, `objective.csv`,
+/// `final.json`, `summary.json`, `initial.svg` and `final.svg` (with the ground tracks).
+pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
+    let swarm = &job.scenario.swarm;
+    let t_final = job.settings.t_final;
+    let start = Instant::now();
+    let run = simulate(swarm, &job.settings, &mut |t| {
+        bar.set_position((t * 1000.0).round() as u64);
+        bar.set_message(format!("t = {t:.1}/{t_final} s"));
+    });
+    let seconds = start.elapsed().as_secs_f64();
+    bar.finish_and_clear();
+    let (first, last) = match (run.steps.first(), run.steps.last()) {
+        (Some(first), Some(last)) => (first, last),
+        _ => return Err(Failure::output("the simulation recorded nothing".into())),
+    };
+    let trajectory = Trajectory::of(&run.steps);
+    let (initial, initial_p) = at_states(swarm, &first.states);
+    let (fin, final_p) = at_states(swarm, &last.states);
+    let final_file = job
+        .scenario
+        .file
+        .with_states(&last.states)
+        .and_then(|f| f.to_json())
+        .map_err(|e| Failure::output(format!("cannot write the final state: {e}")))?;
+    let summary = RunSummary {
+        run: RunRow {
+            case: job.case,
+            camera: swarm.camera.name(),
+            mode: job.settings.mode.name(),
+            final_h: last.objective,
+            initial_h: first.objective,
+            covered_fraction: last.covered_area / final_p.region_area,
+            steps: run.steps.len() - 1,
+            h_decreases: run.h_decreases,
+            overlapping_final: final_p.regions_overlap(),
+            inside_region_final: final_p.regions_inside(),
+            seconds,
+        },
+        rejected_steps: run.rejected,
+        stop: stop_name(run.stop),
+        kernel_counters: run.counters,
+    };
+    let trajectory_json = serde_json::to_string(&trajectory)
+        .map_err(|e| Failure::output(format!("cannot format the trajectory: {e}")))?;
+    let files = vec![
+        ("trajectory.csv", trajectory_csv(&run.steps).into_bytes()),
+        ("trajectory.json", (trajectory_json + "\n").into_bytes()),
+        ("objective.csv", objective_csv(&run.steps).into_bytes()),
+        ("final.json", final_file.into_bytes()),
+        ("summary.json", super::to_json(&summary)?.into_bytes()),
+        ("initial.svg", figure(&initial, &initial_p, &[])?),
+        (
+            "final.svg",
+            figure(&fin, &final_p, &trajectory.ground_tracks())?,
+        ),
+    ];
+    let objective = run.steps.iter().map(|s| [s.time, s.objective]).collect();
+    Ok(Outcome {
+        files,
+        summary,
+        objective,
+    })
+}
+
+/// The H(t) figure of `runs`, axes labelled `t (s)` and `H`, in the paper's styles (Figs. 3
+/// and 5): PTZ solid black, downward-facing dashed red.
+pub fn objective_figure(runs: &[&Outcome]) -> Result<Vec<u8>, Failure> {
+    let curves: Vec<Series> = runs
+        .iter()
+        .map(|o| {
+            let (label, style) = if o.summary.run.camera == CameraMode::Ptz.name() {
+                ("PTZ", Style::stroke("black", 1.5))
+            } else {
+                ("downward-facing", Style::stroke("red", 1.5).dashed("6 4"))
+            };
+            Series {
+                label,
+                points: &o.objective,
+                style,
+            }
+        })
+        .collect();
+    Ok(super::drawn(line_chart(&curves, "t (s)", "H"))?.into_bytes())
+}
+
+/// Writes `files` into `dir`, creating it if needed.
+pub fn write_files<N: AsRef<Path>>(dir: &Path, files: &[(N, Vec<u8>)]) -> Result<(), Failure> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| Failure::output(format!("cannot create {}: {e}", dir.display())))?;
+    files
+        .iter()
+        .try_for_each(|(name, bytes)| super::write(&dir.join(name), bytes))
+}
+
+/// The table of `runs`: case, camera, final H, covered %, H decreases, steps and seconds.
+pub fn table(runs: &[RunRow]) -> String {
+    let mut out = format!(
+        "{:<4}  {:<8}  {:>10}  {:>9}  {:>11}  {:>6}  {:>7}\n",
+        "case", "camera", "final H", "covered %", "H decreases", "steps", "seconds"
+    );
+    for r in runs {
+        let _ = writeln!(
+            out,
+            "{:<4}  {:<8}  {:>10.6}  {:>9.2}  {:>11}  {:>6}  {:>7.2}",
+            r.case.unwrap_or("-"),
+            r.camera,
+            r.final_h,
+            100.0 * r.covered_fraction,
+            r.h_decreases,
+            r.steps,
+            r.seconds
+        );
+    }
+    out
+}

@@ -1,0 +1,32 @@
+//! `ptzcov simulate`: one scenario under the control law, its run written into a folder.
+
+use super::Failure;
+use super::job::{self, Job, RunOptions};
+use clap::Args;
+use std::path::PathBuf;
+
+/// Arguments of `ptzcov simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Scenario file (.json or .toml); its `simulation` section gives dt, t_final, the gains
+    /// and the tolerance.
+    pub scenario: PathBuf,
+    /// Folder to write the run into (created if needed): trajectory.csv, trajectory.json,
+    /// objective.csv, final.json, summary.json, initial.svg, final.svg and objective.svg.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// Mode, final time and progress bar.
+    #[command(flatten)]
+    pub run: RunOptions,
+}
+
+/// Runs `simulate`: validates the scenario, simulates, makes every file, then writes them and
+/// prints the one-row table.
+pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
+    let job = Job::new(None, super::load(&args.scenario)?, &args.run);
+    let mut outcome = job::execute(&job, &job::progress_bar(&job, args.run.quiet))?;
+    let figure = job::objective_figure(&[&outcome])?;
+    outcome.files.push(("objective.svg", figure));
+    job::write_files(&args.out, &outcome.files)?;
+    super::print(&job::table(&[outcome.summary.run]))
+}

@@ -1,0 +1,183 @@
+//! Line charts, e.g. H(t) of the paper's Figures 3 and 5: curves over a framed plot area with
+//! ticks at round numbers, axis labels and a legend above the plot. Deterministic like every
+//! drawing of [`super::svg`].
+
+use super::{Anchor, PlotError, Style, SvgCanvas};
+
+/// Size of a chart, in pixels.
+pub const SIZE_PX: [f64; 2] = [600.0, 400.0];
+/// The plot area inside the chart, in pixels from the chart's lower-left corner (y up):
+/// `[left, bottom, right, top]`. Room is left for tick labels, axis labels and the legend.
+const PLOT: [f64; 4] = [80.0, 50.0, 580.0, 350.0];
+/// Tick marks stick out this far, in pixels.
+const TICK_PX: f64 = 5.0;
+/// Text height, in pixels.
+const FONT_PX: f64 = 12.0;
+
+/// One curve: its legend label, its points `[x, y]` and how it is stroked.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series<'a> {
+    /// The legend's text.
+    pub label: &'a str,
+    /// The points, joined in order.
+    pub points: &'a [[f64; 2]],
+    /// Stroke (and dash pattern) of the curve.
+    pub style: Style,
+}
+
+/// Round tick positions covering `[lo, hi]`: a step of 1, 2 or 5 times a power of ten giving
+/// about five intervals, the range widened to whole steps; also the decimals a label needs.
+fn ticks(lo: f64, hi: f64) -> (Vec<f64>, usize) {
+    let (lo, hi) = if hi > lo {
+        (lo, hi)
+    } else {
+        // A flat curve: a range around it.
+        let pad = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
+        (lo - pad, hi + pad)
+    };
+    let raw = (hi - lo) / 5.0;
+    let power = 10f64.powf(raw.log10().floor());
+    let step = [1.0, 2.0, 5.0, 10.0]
+        .into_iter()
+        .map(|m| m * power)
+        .find(|&s| s >= raw)
+        .unwrap_or(10.0 * power);
+    let (first, last) = ((lo / step).floor() as i64, (hi / step).ceil() as i64);
+    let decimals = (-step.log10().floor()).max(0.0) as usize;
+    ((first..=last).map(|k| k as f64 * step).collect(), decimals)
+}
+
+/// `v` with `decimals` decimals, never `-0`.
+fn label(v: f64, decimals: usize) -> String {
+    let s = format!("{v:.decimals$}");
+    if s.trim_start_matches('-')
+        .chars()
+        .all(|c| c == '0' || c == '.')
+    {
+        s.trim_start_matches('-').into()
+    } else {
+        s
+    }
+}
+
+/// The smallest and largest of `values`, or an error if there are none or one is not finite.
+fn range(values: impl Iterator<Item = f64>) -> Result<[f64; 2], PlotError> {
+    let mut r = [f64::INFINITY, f64::NEG_INFINITY];
+    for v in values {
+        if !v.is_finite() {
+            return Err(PlotError::new(format!("cannot plot the value {v}")));
+        }
+        r = [r[0].min(v), r[1].max(v)];
+    }
+    if r[0] > r[1] {
+        return Err(PlotError::new("no points to plot"));
+    }
+    Ok(r)
+}
+
+/// A chart of `series` with axis labels `x_label` and `y_label`: a framed plot area, ticks with
+/// numbers on both axes, and the legend (a sample of each curve's stroke and its label) above the
+/// plot, right-aligned. Fails if there is no point or a coordinate is not finite.
+///
+/// ```
+/// use ptzcov::plot::{Style, chart::{Series, line_chart}};
+/// let h = [[0.0, 0.5], [30.0, 1.2], [60.0, 1.3]];
+/// let curve = Series { label: "PTZ", points: &h, style: Style::stroke("black", 1.5) };
+/// let svg = line_chart(&[curve], "t (s)", "H").unwrap();
+/// assert!(svg.contains(">t (s)</text>") && svg.contains(">PTZ</text>"));
+/// assert!(svg.contains(">60</text>") && svg.contains(">1.2</text>")); // round ticks
+/// ```
+pub fn line_chart(series: &[Series], x_label: &str, y_label: &str) -> Result<String, PlotError> {
+    let points = || series.iter().flat_map(|s| s.points.iter());
+    let (xs, x_dec) = {
+        let [lo, hi] = range(points().map(|p| p[0]))?;
+        ticks(lo, hi)
+    };
+    let (ys, y_dec) = {
+        let [lo, hi] = range(points().map(|p| p[1]))?;
+        ticks(lo, hi)
+    };
+    let [x0, x1] = [xs[0], xs[xs.len() - 1]];
+    let [y0, y1] = [ys[0], ys[ys.len() - 1]];
+    let [left, bottom, right, top] = PLOT;
+    let px = |x: f64| left + (x - x0) / (x1 - x0) * (right - left);
+    let py = |y: f64| bottom + (y - y0) / (y1 - y0) * (top - bottom);
+
+    // A world box in pixels (y up) 20 px smaller than the chart: the canvas adds a 10 px margin.
+    let mut c = SvgCanvas::new([0.0, 0.0, SIZE_PX[0] - 20.0, SIZE_PX[1] - 20.0], SIZE_PX[0])?;
+    let axis = Style::stroke("black", 1.0);
+    let frame = [[left, bottom], [right, bottom], [right, top], [left, top]];
+    c.polygon(&frame, &axis);
+    for &x in &xs {
+        let at = px(x);
+        c.polyline(&[[at, bottom], [at, bottom - TICK_PX]], &axis);
+        let text = label(x, x_dec);
+        c.text_anchored(
+            [at, bottom - TICK_PX - FONT_PX],
+            FONT_PX,
+            &text,
+            Anchor::Middle,
+        );
+    }
+    for &y in &ys {
+        let at = py(y);
+        c.polyline(&[[left, at], [left - TICK_PX, at]], &axis);
+        let text = label(y, y_dec);
+        let base = [left - TICK_PX - 3.0, at - FONT_PX / 3.0];
+        c.text_anchored(base, FONT_PX, &text, Anchor::End);
+    }
+    let x_axis_label = [(left + right) / 2.0, bottom - TICK_PX - 2.5 * FONT_PX];
+    c.text_anchored(x_axis_label, FONT_PX, x_label, Anchor::Middle);
+    let y_axis_label = [left - 60.0, (bottom + top) / 2.0 - FONT_PX / 3.0];
+    c.text_anchored(y_axis_label, FONT_PX, y_label, Anchor::Middle);
+
+    for s in series {
+        let line: Vec<[f64; 2]> = s.points.iter().map(|p| [px(p[0]), py(p[1])]).collect();
+        c.polyline(&line, &s.style);
+    }
+    // The legend, right to left: each label ends where the next sample begins.
+    let (baseline, mut end) = (top + 15.0, right);
+    for s in series.iter().rev() {
+        c.text_anchored([end, baseline], FONT_PX, s.label, Anchor::End);
+        // About 0.6 em per character of a sans-serif font.
+        let text_px = 0.6 * FONT_PX * s.label.chars().count() as f64;
+        let sample_end = end - text_px - 6.0;
+        let middle = baseline + FONT_PX / 3.0;
+        c.polyline(
+            &[[sample_end - 30.0, middle], [sample_end, middle]],
+            &s.style,
+        );
+        end = sample_end - 30.0 - 20.0;
+    }
+    Ok(c.finish())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ticks_are_round_and_cover_the_range() {
+        assert_eq!(ticks(0.0, 60.0).0, [0.0, 20.0, 40.0, 60.0]);
+        assert_eq!(ticks(0.0, 2.0).0, [0.0, 0.5, 1.0, 1.5, 2.0]);
+        let (t, d) = ticks(0.31, 1.47);
+        assert_eq!(d, 1);
+        assert!(t[0] <= 0.31 && *t.last().unwrap() >= 1.47 && t.len() <= 8);
+        let (flat, _) = ticks(2.0, 2.0);
+        assert!(flat[0] < 2.0 && *flat.last().unwrap() > 2.0);
+        assert_eq!(label(-0.0001, 2), "0.00");
+        assert_eq!(label(-1.5, 1), "-1.5");
+    }
+
+    #[test]
+    fn nothing_to_plot_is_an_error() {
+        assert!(line_chart(&[], "t", "H").is_err());
+        let bad = [[0.0, f64::NAN]];
+        let s = Series {
+            label: "x",
+            points: &bad,
+            style: Style::stroke("black", 1.0),
+        };
+        assert!(line_chart(&[s], "t", "H").is_err());
+    }
+}
