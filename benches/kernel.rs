@@ -1,36 +1,44 @@
-//! Kernel benchmarks: pair intersection on random pairs (filtered path) and on degenerate pairs
-//! (exact path). `cargo bench --bench kernel`.
+//! Kernel: pair intersection on random pairs (the filtered path) and on degenerate pairs (the
+//! exact path). `cargo bench --bench kernel`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
+use ptzcov::benchmark::random_pairs;
 use ptzcov::kernel::{Ellipse, Kernel};
 use std::hint::black_box;
 
-/// Deterministic xorshift generator, so the pairs are the same on every run.
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn ellipse(&mut self) -> Ellipse {
-        let c = [self.next(), self.next()];
-        let a = 0.1 + 0.4 * self.next();
-        let b = 0.1 + 0.4 * self.next();
-        Ellipse::from_axes(c, a, b, std::f64::consts::PI * self.next()).unwrap()
-    }
+fn circle(c: [f64; 2], r: f64) -> Ellipse {
+    Ellipse::new(c, [[r, 0.0], [0.0, r]]).expect("valid")
 }
 
-fn random_pairs(c: &mut Criterion) {
-    let mut rng = Rng(0x9e3779b97f4a7c15);
-    let pairs: Vec<(Ellipse, Ellipse)> =
-        (0..1000).map(|_| (rng.ellipse(), rng.ellipse())).collect();
+/// Pairs whose answers need exact arithmetic: tangencies, osculation, identical curves, a gap of
+/// 2⁻⁵⁰ and three ellipses through one point.
+fn degenerate_pairs() -> Vec<(Ellipse, Ellipse)> {
+    let e = Ellipse::new([0.0, 0.0], [[2.0, 0.0], [0.0, 1.0]]).expect("valid");
+    let turned = Ellipse::new([0.0, 0.0], [[0.0, -2.0], [1.0, 0.0]]).expect("valid");
+    let m = [[1.0, 0.25], [0.5, 0.75]];
+    let through = Ellipse::new([0.125 - m[0][0], -0.25 - m[1][0]], m).expect("valid");
+    let m2 = [[0.5, -0.5], [0.75, 1.0]];
+    let through2 = Ellipse::new([0.125 - m2[0][0], -0.25 - m2[1][0]], m2).expect("valid");
+    vec![
+        (circle([0.0, 0.0], 1.0), circle([2.0, 0.0], 1.0)),
+        (circle([0.0, 0.0], 1.0), e),
+        (circle([1.5, 0.0], 0.5), e),
+        (e, turned),
+        (
+            circle([0.0, 0.0], 1.0),
+            circle([2.0 - 2f64.powi(-50), 0.0], 1.0),
+        ),
+        (through, through2),
+    ]
+}
+
+fn pairs(c: &mut Criterion) {
+    let random = random_pairs(1000, 7);
     let k = Kernel::new();
     c.bench_function("kernel/random_pair", |b| {
         let mut i = 0;
         b.iter(|| {
-            let (p, q) = &pairs[i % pairs.len()];
+            let (p, q) = &random[i % random.len()];
             i += 1;
             black_box(k.intersect_ellipses(black_box(p), black_box(q)))
         })
@@ -40,7 +48,22 @@ fn random_pairs(c: &mut Criterion) {
         "random pairs: filter {} exact {}",
         n.pair_filter, n.pair_exact
     );
+    let degenerate = degenerate_pairs();
+    let k = Kernel::new();
+    c.bench_function("kernel/degenerate_pair", |b| {
+        let mut i = 0;
+        b.iter(|| {
+            let (p, q) = &degenerate[i % degenerate.len()];
+            i += 1;
+            black_box(k.intersect_ellipses(black_box(p), black_box(q)))
+        })
+    });
+    let n = k.counters();
+    eprintln!(
+        "degenerate pairs: filter {} exact {}",
+        n.pair_filter, n.pair_exact
+    );
 }
 
-criterion_group!(benches, random_pairs);
+criterion_group!(benches, pairs);
 criterion_main!(benches);

@@ -287,11 +287,24 @@ impl Arrangement {
                 edges: Vec::new(),
             });
         }
-        let mut paired: Vec<(usize, usize)> = Vec::with_capacity(pairs.len() + n_ell);
+        let mut segment_hits = Vec::new();
+        for (c, curve) in curves.iter().enumerate().take(n_ell) {
+            let Curve::Ellipse(e) = curve.curve else {
+                unreachable!()
+            };
+            for (k, s) in edges_in.iter().enumerate() {
+                if overlap(&e.bbox(), &s.bbox()) {
+                    segment_hits.push((c, n_ell + k, kernel.intersect_segment(&e, s).points));
+                }
+            }
+        }
+        let mut paired: Vec<(usize, usize)> = Vec::with_capacity(pairs.len() + segment_hits.len());
         let mut col = Collector::default();
-        let total: usize = pairs.iter().map(|p| p.2.points.len()).sum();
-        col.points.reserve(total + 2 * edges_in.len());
-        col.incs.reserve(2 * (total + 2 * edges_in.len()));
+        let total: usize = pairs.iter().map(|p| p.2.points.len()).sum::<usize>()
+            + segment_hits.iter().map(|s| s.2.len()).sum::<usize>()
+            + edges_in.len();
+        col.points.reserve(total);
+        col.incs.reserve(2 * total);
         for (i, j, x) in pairs {
             if identical.find(i) != i || identical.find(j) != j {
                 continue;
@@ -300,16 +313,9 @@ impl Arrangement {
             paired.push((ci, cj));
             col.add(ci, cj, x.points);
         }
-        for (c, curve) in curves.iter().enumerate().take(n_ell) {
-            let Curve::Ellipse(e) = curve.curve else {
-                unreachable!()
-            };
-            for (k, s) in edges_in.iter().enumerate() {
-                if overlap(&e.bbox(), &s.bbox()) {
-                    paired.push((c, n_ell + k));
-                    col.add(c, n_ell + k, kernel.intersect_segment(&e, s).points);
-                }
-            }
+        for (c, ck, points) in segment_hits {
+            paired.push((c, ck));
+            col.add(c, ck, points);
         }
         // Ω's vertices: vertex k is s = 0 on edge k and s = 1 on edge k − 1.
         let m = edges_in.len();
@@ -398,7 +404,7 @@ impl Arrangement {
             curves,
             vertices,
             edges: Vec::with_capacity(positions.len() + n_ell),
-            containment: Vec::new(),
+            containment: Vec::with_capacity(2 * positions.len() + n_ell),
             curve_of_input,
         };
         let mut scratch = Scratch::default();

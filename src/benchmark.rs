@@ -1,0 +1,162 @@
+//! Quick timings for scripts (`ptzcov bench --json`): medians of repeated runs of the kernel, the
+//! arrangement, the full control step, and the paper's polygon-clipping method on the same
+//! scenarios. The criterion benchmarks in `benches/` measure the same workloads more carefully.
+
+use crate::arrangement::Arrangement;
+use crate::arrangement::candidates::overlapping_pairs;
+use crate::coverage::baseline::polygon_partition;
+use crate::coverage::{Partition, Swarm, gradient};
+use crate::kernel::{Ellipse, Kernel};
+use crate::workload::{random_ellipses, random_swarm};
+use serde::Serialize;
+use std::hint::black_box;
+use std::time::Instant;
+
+/// One timing of a size-`n` workload.
+#[derive(Debug, Clone, Serialize)]
+pub struct Timing {
+    /// Number of ellipses or agents.
+    pub n: usize,
+    /// Median wall time of one run (s).
+    pub seconds: f64,
+}
+
+/// The polygon method against the exact one on one scenario, timed in the same run.
+#[derive(Debug, Clone, Serialize)]
+pub struct Baseline {
+    /// Scenario name.
+    pub scenario: String,
+    /// Vertices per ellipse polygon.
+    pub vertices: usize,
+    /// Median time of H by polygon clipping (s).
+    pub seconds: f64,
+    /// Median time of the exact step (arrangement, partition, H and gradient) (s).
+    pub exact_seconds: f64,
+    /// |H_polygon − H_exact| / H_exact.
+    pub rel_error: f64,
+}
+
+/// The report of `ptzcov bench --json`.
+#[derive(Debug, Clone, Serialize)]
+pub struct Report {
+    /// Median time of one intersection of a random ellipse pair (ns).
+    pub kernel_pair_ns: f64,
+    /// Arrangement construction for n = 10, 100, 300, 1000, 10000 ellipses.
+    pub arrangement: Vec<Timing>,
+    /// The full control step for n = 100, 1000, 10000 agents (n = 6 is case study II).
+    pub step: Vec<Timing>,
+    /// The polygon method on the case studies with 120 and 1000 vertices per ellipse.
+    pub polygon_baseline: Vec<Baseline>,
+    /// Fraction of random ellipse pairs that needed the exact path.
+    pub exact_fallback_fraction: f64,
+}
+
+/// The median of `reps` timings of `f` (at least one run, and at least `min_seconds` in all).
+pub fn median_seconds(reps: usize, min_seconds: f64, mut f: impl FnMut()) -> f64 {
+    let mut times = Vec::new();
+    let start = Instant::now();
+    while times.len() < reps.max(1) || start.elapsed().as_secs_f64() < min_seconds {
+        let t = Instant::now();
+        f();
+        times.push(t.elapsed().as_secs_f64());
+        if times.len() >= 10_000 {
+            break;
+        }
+    }
+    times.sort_by(f64::total_cmp);
+    times[times.len() / 2]
+}
+
+/// One control step: partition (with its arrangement), H and the gradient.
+pub fn step(swarm: &Swarm) -> f64 {
+    let p = Partition::new(swarm, &Kernel::new());
+    black_box(gradient(&p, swarm));
+    p.objective()
+}
+
+/// Random ellipse pairs as the arrangement meets them: the pairs of the benchmark generator's
+/// ellipses whose bounding boxes overlap (most of them cross, some are disjoint or nested).
+pub fn random_pairs(ellipses: usize, seed: u64) -> Vec<(Ellipse, Ellipse)> {
+    let e = random_ellipses(ellipses, seed);
+    let boxes: Vec<_> = e.iter().map(Ellipse::bbox).collect();
+    overlapping_pairs(&boxes)
+        .into_iter()
+        .map(|(i, j)| (e[i], e[j]))
+        .collect()
+}
+
+/// Runs the quick benchmarks on `case_studies` (name and swarm); about 20 s in release.
+pub fn quick(case_studies: &[(String, Swarm)]) -> Report {
+    let pairs = random_pairs(1000, 7);
+    let k = Kernel::new();
+    let per_batch = median_seconds(15, 0.5, || {
+        for (a, b) in &pairs {
+            black_box(k.intersect_ellipses(a, b));
+        }
+    });
+    let c = k.counters();
+    let kernel_pair_ns = per_batch / pairs.len() as f64 * 1e9;
+    let exact_fallback_fraction =
+        c.pair_exact as f64 / (c.pair_exact + c.pair_filter).max(1) as f64;
+    let arrangement = [10usize, 100, 300, 1000, 10000]
+        .iter()
+        .map(|&n| {
+            let input: Vec<_> = random_ellipses(n, 1)
+                .into_iter()
+                .enumerate()
+                .map(|(i, e)| (e, i))
+                .collect();
+            let reps = if n >= 10000 { 5 } else { 15 };
+            let seconds = median_seconds(reps, 0.3, || {
+                black_box(Arrangement::build(&Kernel::new(), &input, None));
+            });
+            Timing { n, seconds }
+        })
+        .collect();
+    let mut step_timings: Vec<Timing> = case_studies
+        .iter()
+        .map(|(_, s)| Timing {
+            n: s.agents.len(),
+            seconds: median_seconds(50, 0.3, || {
+                black_box(step(s));
+            }),
+        })
+        .collect();
+    step_timings.extend([100usize, 1000, 10000].iter().map(|&n| {
+        let s = random_swarm(n, 1);
+        let reps = if n >= 10000 { 5 } else { 15 };
+        Timing {
+            n,
+            seconds: median_seconds(reps, 0.3, || {
+                black_box(step(&s));
+            }),
+        }
+    }));
+    let mut polygon_baseline = Vec::new();
+    for (name, s) in case_studies {
+        let exact = step(s);
+        for vertices in [120usize, 1000] {
+            let seconds = median_seconds(5, 0.3, || {
+                black_box(polygon_partition(s, vertices));
+            });
+            let exact_seconds = median_seconds(50, 0.3, || {
+                black_box(step(s));
+            });
+            let h = polygon_partition(s, vertices).h;
+            polygon_baseline.push(Baseline {
+                scenario: name.clone(),
+                vertices,
+                seconds,
+                exact_seconds,
+                rel_error: (h - exact).abs() / exact.abs().max(f64::MIN_POSITIVE),
+            });
+        }
+    }
+    Report {
+        kernel_pair_ns,
+        arrangement,
+        step: step_timings,
+        polygon_baseline,
+        exact_fallback_fraction,
+    }
+}
