@@ -13,6 +13,7 @@ use common::{Rng, near_tangent_swarm, paper_limits, paper_region, random_swarm};
 use ptzcov::arrangement::Placement;
 use ptzcov::coverage::check::{check_gradient, richardson};
 use ptzcov::coverage::gradient::arc_flux;
+use ptzcov::coverage::integrals::ArcSpan;
 use ptzcov::coverage::local::local_view;
 use ptzcov::coverage::{
     Agent, AgentState, BoundaryVelocity, CameraMode, GaussianBump, GaussianMixture, Label,
@@ -312,7 +313,7 @@ fn paper_formula_misses_arcs_bordering_common_regions() {
     let mut missing = [0.0; 6];
     for &ed in &arr.curves[c].edges {
         if let (Label::Cell(0), Label::Common(l)) = (p.sides[ed][0], p.sides[ed][1]) {
-            let flux = arc_flux(&e, &vel, arr.edges[ed].start, arr.edges[ed].end);
+            let flux = arc_flux(&e, &vel, &arr.edges[ed].span());
             for (m, f) in missing.iter_mut().zip(flux) {
                 *m += (p.quality[0] - p.common[l].quality) * f;
             }
@@ -362,8 +363,9 @@ fn guaranteed_axes_derivative_is_a_over_z() {
     }
     let tau = 2.0 * std::f64::consts::PI;
     let fz = s.quality_gradient(0)[0];
-    let with =
-        |v: &BoundaryVelocity| p.quality[0] * arc_flux(&e, v, 0.0, tau)[2] + fz * p.cell_area[0];
+    let with = |v: &BoundaryVelocity| {
+        p.quality[0] * arc_flux(&e, v, &ArcSpan::new(0.0, tau))[2] + fz * p.cell_area[0]
+    };
     let num = richardson(&along(&s, 0, 2), 1e-3, 0).value;
     assert_matches(with(&right), num, "a/z");
     assert!((with(&wrong) - num).abs() > 1e-3, "(a − r)/z would match");

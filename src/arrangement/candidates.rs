@@ -53,7 +53,8 @@ pub fn overlapping_pairs(boxes: &[BBox]) -> Vec<(usize, usize)> {
         (((span[2] - span[0]) / cell) as usize + 1).min(4096),
         (((span[3] - span[1]) / cell) as usize + 1).min(4096),
     ];
-    let index = |v: f64, k: usize| (((v - span[k]) / cell) as usize).min(dims[k] - 1);
+    let inv = 1.0 / cell;
+    let index = |v: f64, k: usize| (((v - span[k]) * inv) as usize).min(dims[k] - 1);
     // Cell membership as one list ordered by cell (counting sort), boxes in input order.
     let span_of = |b: &BBox| {
         (

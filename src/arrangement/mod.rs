@@ -52,12 +52,26 @@ pub struct Edge {
     pub start: f64,
     /// End parameter, greater than `start` (angles unwrapped).
     pub end: f64,
+    /// On an ellipse, (cos, sin) of `start` and of `end`, from the exact keys.
+    pub cos_sin: [[f64; 2]; 2],
     /// Where [`Arrangement::inside`] keeps the ellipse curves strictly containing the sub-arc.
     pub(crate) inside: std::ops::Range<usize>,
     /// Where it lies relative to Ω.
     pub placement: Placement,
     /// A parameter strictly inside the sub-arc.
     pub sample: Sample,
+}
+
+impl Edge {
+    /// The parameter range with the cosines and sines at its ends (meaningful on an ellipse).
+    pub fn span(&self) -> crate::coverage::integrals::ArcSpan {
+        crate::coverage::integrals::ArcSpan {
+            start: self.start,
+            end: self.end,
+            start_cs: self.cos_sin[0],
+            end_cs: self.cos_sin[1],
+        }
+    }
 }
 
 /// Two curves meeting at a vertex, with their intersection multiplicity there.
@@ -141,8 +155,15 @@ impl Dsu {
     }
 }
 
-/// A sub-arc before it is stored: end vertices, parameter range and a sample.
-type Span = (Option<usize>, Option<usize>, f64, f64, Sample);
+/// A sub-arc before it is stored: end vertices, parameter range with (cos, sin) at its ends, and
+/// a sample.
+type Span = (
+    Option<usize>,
+    Option<usize>,
+    [f64; 2],
+    [[f64; 2]; 2],
+    Sample,
+);
 
 /// A point of one curve met by another curve: the kernel's point `point`, seen from its first
 /// or second curve.
@@ -150,7 +171,9 @@ type Span = (Option<usize>, Option<usize>, f64, f64, Sample);
 struct Incidence {
     curve: u32,
     other: u32,
-    point: u32,
+    /// Which of the kernel's answers, and which point of it.
+    list: u32,
+    index: u32,
     first: bool,
 }
 
@@ -160,41 +183,58 @@ struct Position {
     meets: std::ops::Range<usize>,
 }
 
-/// The kernel's answers, gathered: every common point once, seen from both its curves.
+/// The kernel's answers, kept where they were returned (no point is moved), each common point
+/// seen from both its curves.
 #[derive(Default)]
 struct Collector {
-    points: Vec<IntersectionPoint>,
+    lists: Vec<Vec<IntersectionPoint>>,
+    /// Global number of each list's first point.
+    offsets: Vec<u32>,
+    total: u32,
     incs: Vec<Incidence>,
 }
 
 impl Collector {
     fn add(&mut self, a: usize, b: usize, points: Vec<IntersectionPoint>) {
-        for p in points {
-            let point = self.points.len() as u32;
-            self.points.push(p);
-            let (a, b) = (a as u32, b as u32);
+        let list = self.lists.len() as u32;
+        let (a, b) = (a as u32, b as u32);
+        for index in 0..points.len() as u32 {
             self.incs.push(Incidence {
                 curve: a,
                 other: b,
-                point,
+                list,
+                index,
                 first: true,
             });
             self.incs.push(Incidence {
                 curve: b,
                 other: a,
-                point,
+                list,
+                index,
                 first: false,
             });
         }
+        self.offsets.push(self.total);
+        self.total += points.len() as u32;
+        self.lists.push(points);
+    }
+
+    fn point(&self, i: &Incidence) -> &IntersectionPoint {
+        &self.lists[i.list as usize][i.index as usize]
+    }
+
+    /// The global number of the point behind an incidence.
+    fn id(&self, i: &Incidence) -> usize {
+        (self.offsets[i.list as usize] + i.index) as usize
     }
 
     fn param(&self, i: &Incidence) -> &Param {
-        let p = &self.points[i.point as usize];
+        let p = self.point(i);
         if i.first { &p.on_first } else { &p.on_second }
     }
 
     fn multiplicity(&self, i: &Incidence) -> u8 {
-        self.points[i.point as usize].multiplicity
+        self.point(i).multiplicity
     }
 }
 
@@ -204,6 +244,8 @@ struct Scratch {
     spans: Vec<Span>,
     inside: Vec<usize>,
     vertices: Vec<usize>,
+    angles: Vec<f64>,
+    cos_sin: Vec<[f64; 2]>,
 }
 
 /// `neighbors` as ranges into one list: the curves each curve was paired with.
@@ -303,7 +345,8 @@ impl Arrangement {
         let total: usize = pairs.iter().map(|p| p.2.points.len()).sum::<usize>()
             + segment_hits.iter().map(|s| s.2.len()).sum::<usize>()
             + edges_in.len();
-        col.points.reserve(total);
+        col.lists
+            .reserve(pairs.len() + segment_hits.len() + edges_in.len());
         col.incs.reserve(2 * total);
         for (i, j, x) in pairs {
             if identical.find(i) != i || identical.find(j) != j {
@@ -330,29 +373,40 @@ impl Arrangement {
             col.add(n_ell + k, n_ell + (k + m - 1) % m, vec![corner]);
         }
         let neighbors = Neighbors::new(curves.len(), paired);
-        // Order each curve's points exactly (indices, not the points, are sorted); equal
-        // parameters are the same point.
-        // Sorting by the f64 keys puts every pair whose enclosures are disjoint in order; one
-        // insertion pass with the exact comparison then fixes the rest (few, adjacent).
+        // Order each curve's points exactly; equal parameters are the same point. Incidences
+        // are bucketed by curve, each bucket sorted by the f64 keys (which orders every pair
+        // whose enclosures are disjoint), then one insertion pass with the exact comparison
+        // fixes the rest (few, adjacent).
+        let mut start = vec![0usize; curves.len() + 1];
+        col.incs
+            .iter()
+            .for_each(|i| start[i.curve as usize + 1] += 1);
+        for c in 0..curves.len() {
+            start[c + 1] += start[c];
+        }
+        let mut fill = start.clone();
         let mut order = col.incs.clone();
-        order.sort_unstable_by(|x, y| {
-            x.curve
-                .cmp(&y.curve)
-                .then(col.param(x).key().total_cmp(&col.param(y).key()))
-        });
-        for i in 1..order.len() {
-            let mut j = i;
-            while j > 0
-                && order[j - 1].curve == order[j].curve
-                && kernel
-                    .compare(col.param(&order[j - 1]), col.param(&order[j]))
-                    .is_gt()
-            {
-                order.swap(j - 1, j);
-                j -= 1;
+        for inc in &col.incs {
+            order[fill[inc.curve as usize]] = *inc;
+            fill[inc.curve as usize] += 1;
+        }
+        for c in 0..curves.len() {
+            let bucket = &mut order[start[c]..start[c + 1]];
+            bucket.sort_unstable_by(|x, y| col.param(x).key().total_cmp(&col.param(y).key()));
+            for i in 1..bucket.len() {
+                let mut j = i;
+                while j > 0
+                    && kernel
+                        .compare(col.param(&bucket[j - 1]), col.param(&bucket[j]))
+                        .is_gt()
+                {
+                    bucket.swap(j - 1, j);
+                    j -= 1;
+                }
             }
         }
-        let mut same = Dsu::new(col.points.len());
+        let n_points = col.total as usize;
+        let mut same = Dsu::new(n_points);
         let mut positions: Vec<Position> = Vec::with_capacity(order.len());
         let mut meets: Vec<(usize, u8)> = Vec::with_capacity(order.len());
         let mut curve_positions = vec![0..0; curves.len()];
@@ -371,7 +425,7 @@ impl Arrangement {
                         .is_eq();
                 if same_point {
                     let last = positions.last_mut().expect("non-empty");
-                    same.union(last.inc.point as usize, inc.point as usize);
+                    same.union(col.id(&last.inc), col.id(&inc));
                     last.meets.end += 1;
                 } else {
                     positions.push(Position {
@@ -385,13 +439,17 @@ impl Arrangement {
             curve_positions[c] = first..positions.len();
         }
         // Vertices are classes of points, numbered in order of first appearance.
-        let mut vertex_of_root = vec![usize::MAX; col.points.len()];
-        let mut vertices: Vec<Vertex> = Vec::with_capacity(col.points.len());
-        for r in 0..col.points.len() {
+        let mut vertex_of_root = vec![usize::MAX; n_points];
+        let mut vertices: Vec<Vertex> = Vec::with_capacity(n_points);
+        let mut by_id = Vec::with_capacity(n_points);
+        for list in &col.lists {
+            by_id.extend(list.iter());
+        }
+        for r in 0..n_points {
             let root = same.find(r);
             if vertex_of_root[root] == usize::MAX {
                 vertex_of_root[root] = vertices.len();
-                let p = &col.points[root];
+                let p = by_id[root];
                 vertices.push(Vertex {
                     point: p.point,
                     error: p.point_error,
@@ -411,10 +469,9 @@ impl Arrangement {
         for c in 0..arr.curves.len() {
             let ps = &positions[curve_positions[c].clone()];
             scratch.vertices.clear();
-            scratch.vertices.extend(
-                ps.iter()
-                    .map(|p| vertex_of_root[same.find(p.inc.point as usize)]),
-            );
+            scratch
+                .vertices
+                .extend(ps.iter().map(|p| vertex_of_root[same.find(col.id(&p.inc))]));
             arr.split_curve(
                 kernel,
                 c,
@@ -468,12 +525,28 @@ impl Arrangement {
         spans.clear();
         if k == 0 {
             let pi = std::f64::consts::PI;
-            spans.push((None, None, -pi, pi, Sample::Key(0.0)));
+            spans.push((None, None, [-pi, pi], [[-1.0, 0.0]; 2], Sample::Key(0.0)));
         } else {
-            let angles: SmallVec<[f64; 8]> = (0..k).map(|i| param(i).angle()).collect();
+            let (angles, cs) = (&mut scratch.angles, &mut scratch.cos_sin);
+            angles.clear();
+            angles.extend((0..k).map(|i| param(i).angle()));
+            cs.clear();
+            cs.extend((0..k).map(|i| {
+                if is_ellipse {
+                    param(i).cos_sin()
+                } else {
+                    [0.0; 2]
+                }
+            }));
             for i in 0..k - 1 {
                 let s = kernel.sample_between(param(i), param(i + 1));
-                spans.push((Some(vs[i]), Some(vs[i + 1]), angles[i], angles[i + 1], s));
+                spans.push((
+                    Some(vs[i]),
+                    Some(vs[i + 1]),
+                    [angles[i], angles[i + 1]],
+                    [cs[i], cs[i + 1]],
+                    s,
+                ));
             }
             if is_ellipse {
                 let s = kernel.sample_wrapping(param(0), param(k - 1));
@@ -481,8 +554,8 @@ impl Arrangement {
                 spans.push((
                     Some(vs[k - 1]),
                     Some(vs[0]),
-                    angles[k - 1],
-                    angles[0] + tau,
+                    [angles[k - 1], angles[0] + tau],
+                    [cs[k - 1], cs[0]],
                     s,
                 ));
             }
@@ -500,7 +573,7 @@ impl Arrangement {
         inside.sort_unstable();
         inside.dedup();
         self.curves[c].edges.reserve_exact(spans.len());
-        for (idx, (from, to, start, end, sample)) in spans.drain(..).enumerate() {
+        for (idx, (from, to, [start, end], cos_sin, sample)) in spans.drain(..).enumerate() {
             if idx > 0 {
                 for &(other, m) in &meets[ps[idx].meets.clone()] {
                     if other < n_ell && m % 2 == 1 {
@@ -522,6 +595,7 @@ impl Arrangement {
                 to,
                 start,
                 end,
+                cos_sin,
                 inside: range,
                 placement: Placement::Inside,
                 sample,

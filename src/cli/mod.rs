@@ -3,6 +3,7 @@
 //! error goes to stderr, one line per problem, and nothing goes to stdout.
 
 pub mod arrangement;
+pub mod bench;
 pub mod check_gradient;
 pub mod eval;
 pub mod job;
@@ -53,6 +54,9 @@ pub enum Command {
     /// Run the paper's two case studies with PTZ and with downward-facing cameras, write each
     /// run's files and the H(t) figures, and print a table of the results.
     Reproduce(reproduce::ReproduceArgs),
+    /// Time the kernel, the arrangement, the full control step and the paper's polygon method
+    /// (medians, about 10 s in release); `--json` for scripts.
+    Bench(bench::BenchArgs),
 }
 
 /// A failed command: its exit code and its messages, one line each.
@@ -139,6 +143,7 @@ pub fn run() -> i32 {
         Command::CheckGradient(args) => check_gradient::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Reproduce(args) => reproduce::run(args),
+        Command::Bench(args) => bench::run(args),
     };
     match result {
         Ok(()) => 0,

@@ -6,7 +6,7 @@
 
 use super::camera::BoundaryVelocity;
 use super::density::Density;
-use super::integrals::adaptive_gl;
+use super::integrals::{ArcSpan, adaptive_gl};
 use super::partition::Partition;
 use super::swarm::Swarm;
 use crate::arrangement::Placement;
@@ -35,15 +35,15 @@ impl AgentGradient {
 /// ∫ (V_k × q') dφ over φ₁ → φ₂ for all six states, in closed form: with q = c + M·u(φ) and
 /// V_k = o_k + A_k·u(φ), V × q' = wᵀu + uᵀKu where w = (oᵀJMR)ᵀ and K = AᵀJMR (J the
 /// cross-product form, R the quarter turn). (V × q') dφ is V·n ds for the outward normal n.
-pub fn arc_flux(e: &Ellipse, v: &BoundaryVelocity, phi1: f64, phi2: f64) -> [f64; 6] {
+pub fn arc_flux(e: &Ellipse, v: &BoundaryVelocity, arc: &ArcSpan) -> [f64; 6] {
     let m = e.matrix();
     // JMR: J = [[0, 1], [−1, 0]], R = [[0, −1], [1, 0]]  ⇒  (JMR)_{ij} as below.
     let jmr = [[m[1][1], -m[1][0]], [-m[0][1], m[0][0]]];
-    let (s1, c1) = phi1.sin_cos();
-    let (s2, c2) = phi2.sin_cos();
+    let ([c1, s1], [c2, s2]) = (arc.start_cs, arc.end_cs);
     let int_c = s2 - s1;
     let int_s = c1 - c2;
-    let (d, d2) = (phi2 - phi1, (2.0 * phi2).sin() - (2.0 * phi1).sin());
+    // sin 2φ = 2 sin φ cos φ.
+    let (d, d2) = (arc.end - arc.start, 2.0 * (s2 * c2 - s1 * c1));
     let int_cc = 0.5 * d + 0.25 * d2;
     let int_ss = 0.5 * d - 0.25 * d2;
     let int_cs = 0.5 * (s2 * s2 - s1 * s1);
@@ -145,7 +145,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                         continue;
                     }
                     let flux = match density {
-                        Some(rho) => arc_flux(&e, &vel, edge.start, edge.end).map(|x| rho * x),
+                        Some(rho) => arc_flux(&e, &vel, &edge.span()).map(|x| rho * x),
                         None => arc_flux_weighted(&e, &vel, edge.start, edge.end, &*swarm.density),
                     };
                     if d_out == d_in {
@@ -237,7 +237,7 @@ fn split_flux(
         cuts.push(phi2);
         for w in cuts.windows(2) {
             let part = match rho {
-                Some(r) => r * arc_flux(e, v, w[0], w[1])[k],
+                Some(r) => r * arc_flux(e, v, &ArcSpan::new(w[0], w[1]))[k],
                 None => arc_flux_weighted(e, v, w[0], w[1], d)[k],
             };
             if g(0.5 * (w[0] + w[1])) >= 0.0 {

@@ -4,23 +4,51 @@
 use super::density::Density;
 use crate::kernel::{Ellipse, Segment};
 
+/// An arc's parameter range φ₁ → φ₂ (φ₂ > φ₁) with (cos, sin) at both ends, so the closed
+/// forms need no trigonometry (the arrangement computes them from its exact keys).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArcSpan {
+    /// φ₁.
+    pub start: f64,
+    /// φ₂.
+    pub end: f64,
+    /// (cos φ₁, sin φ₁).
+    pub start_cs: [f64; 2],
+    /// (cos φ₂, sin φ₂).
+    pub end_cs: [f64; 2],
+}
+
+impl ArcSpan {
+    /// The span φ₁ → φ₂, its end points' cosines and sines evaluated.
+    pub fn new(start: f64, end: f64) -> Self {
+        let ((s1, c1), (s2, c2)) = (start.sin_cos(), end.sin_cos());
+        ArcSpan {
+            start,
+            end,
+            start_cs: [c1, s1],
+            end_cs: [c2, s2],
+        }
+    }
+}
+
 /// ½∫(x dy − y dx) along the arc φ₁ → φ₂ of c + M·u(φ):
 /// ½[c × M(u(φ₂) − u(φ₁)) + det M·(φ₂ − φ₁)].
 ///
 /// ```
-/// use ptzcov::coverage::integrals::ellipse_arc_area;
+/// use ptzcov::coverage::integrals::{ArcSpan, ellipse_arc_area};
 /// use ptzcov::kernel::Ellipse;
 /// let e = Ellipse::from_axes([3.0, -1.0], 2.0, 1.0, 0.4).unwrap();
-/// let full = ellipse_arc_area(&e, -1.0, -1.0 + 2.0 * std::f64::consts::PI);
+/// let full = ellipse_arc_area(&e, &ArcSpan::new(-1.0, -1.0 + 2.0 * std::f64::consts::PI));
 /// assert!((full - 2.0 * std::f64::consts::PI).abs() < 1e-12);
 /// ```
-pub fn ellipse_arc_area(e: &Ellipse, phi1: f64, phi2: f64) -> f64 {
+pub fn ellipse_arc_area(e: &Ellipse, arc: &ArcSpan) -> f64 {
     let (c, m) = (e.center(), e.matrix());
-    let (s1, c1) = phi1.sin_cos();
-    let (s2, c2) = phi2.sin_cos();
-    let (du, dv) = (c2 - c1, s2 - s1);
+    let (du, dv) = (
+        arc.end_cs[0] - arc.start_cs[0],
+        arc.end_cs[1] - arc.start_cs[1],
+    );
     let w = [m[0][0] * du + m[0][1] * dv, m[1][0] * du + m[1][1] * dv];
-    0.5 * (c[0] * w[1] - c[1] * w[0] + e.det() * (phi2 - phi1))
+    0.5 * (c[0] * w[1] - c[1] * w[0] + e.det() * (arc.end - arc.start))
 }
 
 /// ½(p × q) for the segment from `p` to `q`.

@@ -235,7 +235,7 @@ impl Partition {
     pub fn edge_area(&self, e: usize) -> f64 {
         let ed = &self.arrangement.edges[e];
         match &self.arrangement.curves[ed.curve].curve {
-            Curve::Ellipse(el) => ellipse_arc_area(el, ed.start, ed.end),
+            Curve::Ellipse(el) => ellipse_arc_area(el, &ed.span()),
             Curve::Segment(s) => segment_area(s.point(ed.start), s.point(ed.end)),
         }
     }

@@ -120,3 +120,65 @@ impl Ring for Fe {
         }
     }
 }
+
+/// A value computed by +, −, × from exact inputs, carried with the same expression evaluated on
+/// absolute values (every − read as +). If every non-zero input has magnitude in
+/// [2⁻³⁰, 2³⁰] and no path from an input to the result has more than `depth` operations, then
+/// |exact − v| ≤ γ_depth·ã_exact ≤ (depth + 1)·u·a (proofs/intersection.md, "The filter
+/// arithmetic"). Cheaper than [`Fe`] by a factor of about three, for polynomial formulas.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Ab {
+    v: f64,
+    a: f64,
+}
+
+/// The input range in which [`Ab`] bounds hold (underflow cannot matter there).
+pub(crate) fn ab_range(x: f64) -> bool {
+    let m = x.abs();
+    m == 0.0 || (9.313225746154785e-10..=1_073_741_824.0).contains(&m)
+}
+
+impl Ab {
+    /// The value with its certified error bound for an expression of at most `depth` operations
+    /// along any path.
+    pub fn to_fe(self, depth: u32) -> Fe {
+        Fe {
+            v: self.v,
+            e: (depth as f64 + 1.0) * U * self.a * PAD + ETA,
+        }
+    }
+}
+
+impl Ring for Ab {
+    fn from_f64(v: f64) -> Self {
+        Ab { v, a: v.abs() }
+    }
+
+    fn add(&self, o: &Self) -> Self {
+        Ab {
+            v: self.v + o.v,
+            a: self.a + o.a,
+        }
+    }
+
+    fn sub(&self, o: &Self) -> Self {
+        Ab {
+            v: self.v - o.v,
+            a: self.a + o.a,
+        }
+    }
+
+    fn mul(&self, o: &Self) -> Self {
+        Ab {
+            v: self.v * o.v,
+            a: self.a * o.a,
+        }
+    }
+
+    fn double(&self) -> Self {
+        Ab {
+            v: 2.0 * self.v,
+            a: 2.0 * self.a,
+        }
+    }
+}

@@ -3,7 +3,7 @@
 
 use super::curve::{Curve, Ellipse, Segment};
 use super::exact::{self, RealAlg};
-use super::fe::Fe;
+use super::fe::{Ab, Fe, ab_range};
 use super::param::{ExactParam, PairSource, Param, key_of_t, key_to_param};
 use super::polys::{self, ellipse_on_line, implicit, line_on_ellipse, quartic};
 use super::quartic::certified_real_roots;
@@ -172,7 +172,8 @@ fn radii(e: &Ellipse) -> (f64, f64) {
 fn disc_relation(a: &Ellipse, b: &Ellipse) -> Option<EllipseRelation> {
     let ((amin, amax), (bmin, bmax)) = (radii(a), radii(b));
     let (ca, cb) = (a.center(), b.center());
-    let dist = (ca[0] - cb[0]).hypot(ca[1] - cb[1]);
+    let (dx, dy) = (ca[0] - cb[0], ca[1] - cb[1]);
+    let dist = (dx * dx + dy * dy).sqrt();
     let (lo, hi) = (dist * (1.0 - 1e-12), dist * (1.0 + 1e-12));
     if lo > amax + bmax {
         Some(EllipseRelation::Disjoint)
@@ -185,6 +186,22 @@ fn disc_relation(a: &Ellipse, b: &Ellipse) -> Option<EllipseRelation> {
     }
 }
 
+/// A bound on the operations along any path of `quartic`'s formulas (8, counted in
+/// proofs/intersection.md), with margin.
+const QUARTIC_DEPTH: u32 = 12;
+/// The same for a sample point followed by an implicit or line form (at most 11).
+const SIDE_DEPTH: u32 = 16;
+/// The same for a sample point alone (at most 5).
+const SAMPLE_DEPTH: u32 = 8;
+
+/// Whether all of an ellipse's entries suit the [`Ab`] bounds.
+fn in_ab_range(e: &Ellipse) -> bool {
+    e.center()
+        .iter()
+        .chain(e.matrix().iter().flatten())
+        .all(|&x| ab_range(x))
+}
+
 /// The filter for two ellipses; `None` hands over to the exact path.
 pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseIntersection> {
     if let Some(relation) = disc_relation(a, b) {
@@ -194,7 +211,12 @@ pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseInterse
             filtered: true,
         });
     }
-    let coeffs = quartic::<Fe>(a, b);
+    let coeffs = if in_ab_range(a) && in_ab_range(b) {
+        // Every path in the quartic's formulas has at most 8 operations.
+        quartic::<Ab>(a, b).map(|c| c.to_fe(QUARTIC_DEPTH))
+    } else {
+        quartic::<Fe>(a, b)
+    };
     let roots = certified_real_roots(&coeffs)?;
     let (ca, cb) = (Curve::Ellipse(*a), Curve::Ellipse(*b));
     let roots = roots.as_slice();
@@ -597,37 +619,78 @@ fn side_from_sign(of: &Curve, s: i8) -> Side {
     }
 }
 
-/// The point of `on` at sample `at` in homogeneous `Fe` coordinates, when the filter can use it.
-pub(crate) fn sample_fe(on: &Curve, at: &Sample) -> Option<([Fe; 2], Fe)> {
+/// A sample point in homogeneous coordinates, in the cheaper [`Ab`] arithmetic when its inputs
+/// allow, else in [`Fe`].
+#[derive(Debug, Clone, Copy)]
+pub(crate) enum FilterPoint {
+    Ab([Ab; 2], Ab),
+    Fe([Fe; 2], Fe),
+}
+
+fn sample_in<R: Ring>(on: &Curve, at: &Sample) -> Option<([R; 2], R)> {
     Some(match (on, at) {
         (_, Sample::Exact(_)) | (Curve::Segment(_), Sample::Infinity) => return None,
-        (Curve::Ellipse(e), Sample::Infinity) => polys::ellipse_point_h(e, &Fe::exact(0.0), false),
+        (Curve::Ellipse(e), Sample::Infinity) => {
+            polys::ellipse_point_h(e, &R::from_f64(0.0), false)
+        }
         (Curve::Ellipse(e), Sample::Key(k)) if k.abs() <= 1.0 => {
-            polys::ellipse_point_h(e, &Fe::exact(*k), true)
+            polys::ellipse_point_h(e, &R::from_f64(*k), true)
         }
         (Curve::Ellipse(e), Sample::Key(k)) => {
             let s = if *k > 0.0 { 2.0 - k } else { -2.0 - k };
-            polys::ellipse_point_h(e, &Fe::exact(s), false)
+            polys::ellipse_point_h(e, &R::from_f64(s), false)
         }
         (Curve::Segment(seg), Sample::Key(s)) => {
-            let (p, q) = (seg.start().map(Fe::exact), seg.end().map(Fe::exact));
-            let s = Fe::exact(*s);
+            let (p, q) = (seg.start().map(R::from_f64), seg.end().map(R::from_f64));
+            let s = R::from_f64(*s);
             (
                 [0, 1].map(|k| p[k].add(&q[k].sub(&p[k]).mul(&s))),
-                Fe::exact(1.0),
+                R::from_f64(1.0),
             )
         }
     })
 }
 
+/// The point of `on` at sample `at`, when the filter can use it.
+pub(crate) fn sample_fe(on: &Curve, at: &Sample) -> Option<FilterPoint> {
+    let key_ok = match at {
+        Sample::Key(k) => ab_range(*k) && ab_range(if k.abs() > 1.0 { 2.0 - k.abs() } else { *k }),
+        _ => true,
+    };
+    let curve_ok = match on {
+        Curve::Ellipse(e) => in_ab_range(e),
+        Curve::Segment(s) => s.start().iter().chain(s.end().iter()).all(|&x| ab_range(x)),
+    };
+    if key_ok && curve_ok {
+        sample_in::<Ab>(on, at).map(|(x, w)| FilterPoint::Ab(x, w))
+    } else {
+        sample_in::<Fe>(on, at).map(|(x, w)| FilterPoint::Fe(x, w))
+    }
+}
+
 /// The side of `of` at a prepared sample point, by the filter: the implicit (or line) form of
 /// `of` in homogeneous coordinates has the sign of the pair polynomial there, at a fraction of
 /// its cost.
-pub(crate) fn side_filter(point: &([Fe; 2], Fe), of: &Curve) -> Option<Side> {
-    let (x, w) = point;
-    let value = match of {
-        Curve::Ellipse(e) => polys::implicit_h(e, x, w),
-        Curve::Segment(s) => polys::line_h(s, x, w),
+pub(crate) fn side_filter(point: &FilterPoint, of: &Curve) -> Option<Side> {
+    fn form<R: Ring>(x: &[R; 2], w: &R, of: &Curve) -> R {
+        match of {
+            Curve::Ellipse(e) => polys::implicit_h(e, x, w),
+            Curve::Segment(s) => polys::line_h(s, x, w),
+        }
+    }
+    let of_ok = match of {
+        Curve::Ellipse(e) => in_ab_range(e),
+        Curve::Segment(s) => s.start().iter().chain(s.end().iter()).all(|&x| ab_range(x)),
+    };
+    let value = match point {
+        FilterPoint::Ab(x, w) if of_ok => form(x, w, of).to_fe(SIDE_DEPTH),
+        // The point alone has at most 5 operations on any path.
+        FilterPoint::Ab(x, w) => form(
+            &x.map(|c| c.to_fe(SAMPLE_DEPTH)),
+            &w.to_fe(SAMPLE_DEPTH),
+            of,
+        ),
+        FilterPoint::Fe(x, w) => form(x, w, of),
     };
     value.sign().map(|s| side_from_sign(of, s))
 }

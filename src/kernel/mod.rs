@@ -120,7 +120,7 @@ fn bump(cells: &[Cell<u64>; 2], exact: bool) {
 pub struct SamplePoint {
     on: Curve,
     at: Sample,
-    fe: Option<([fe::Fe; 2], fe::Fe)>,
+    fe: Option<intersect::FilterPoint>,
 }
 
 /// The kernel: predicates and constructions on ellipses and segments, with counters. One per

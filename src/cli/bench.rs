@@ -1,0 +1,76 @@
+//! `ptzcov bench`: quick median timings of the kernel, the arrangement, the full control step
+//! and the paper's polygon-clipping method, for scripts (`--json`) or as a table.
+
+use super::Failure;
+use crate::benchmark::{Report, quick};
+use clap::Args;
+use std::fmt::Write;
+use std::path::PathBuf;
+
+/// Arguments of `ptzcov bench`.
+#[derive(Debug, Args)]
+pub struct BenchArgs {
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// Folder holding case_study_I.json and case_study_II.json [default: the crate's data/]
+    #[arg(long, value_name = "DIR")]
+    pub data: Option<PathBuf>,
+}
+
+fn table(r: &Report) -> String {
+    let mut t = String::new();
+    let _ = writeln!(
+        t,
+        "kernel: {:.0} ns per random pair, exact fallback on {:.2} %",
+        r.kernel_pair_ns,
+        100.0 * r.exact_fallback_fraction
+    );
+    let _ = writeln!(t, "{:<22} {:>8} {:>12}", "arrangement", "n", "seconds");
+    for a in &r.arrangement {
+        let _ = writeln!(t, "{:<22} {:>8} {:>12.6}", "", a.n, a.seconds);
+    }
+    let _ = writeln!(t, "{:<22} {:>8} {:>12}", "step", "n", "seconds");
+    for s in &r.step {
+        let _ = writeln!(t, "{:<22} {:>8} {:>12.6}", "", s.n, s.seconds);
+    }
+    let _ = writeln!(
+        t,
+        "{:<22} {:>8} {:>12} {:>12} {:>10} {:>10}",
+        "polygon baseline", "vertices", "seconds", "exact (s)", "ratio", "rel error"
+    );
+    for b in &r.polygon_baseline {
+        let _ = writeln!(
+            t,
+            "{:<22} {:>8} {:>12.6} {:>12.6} {:>10.0} {:>10.2e}",
+            b.scenario,
+            b.vertices,
+            b.seconds,
+            b.exact_seconds,
+            b.seconds / b.exact_seconds,
+            b.rel_error
+        );
+    }
+    t
+}
+
+/// Runs `bench`: loads the case studies, times everything, prints the report.
+pub fn run(args: &BenchArgs) -> Result<(), Failure> {
+    let data = args
+        .data
+        .clone()
+        .unwrap_or_else(|| std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data"));
+    let mut cases = Vec::new();
+    for (name, file) in super::reproduce::CASES {
+        cases.push((
+            format!("case_study_{name}"),
+            super::load(&data.join(file))?.swarm,
+        ));
+    }
+    let report = quick(&cases);
+    super::print(&if args.json {
+        super::to_json(&report)?
+    } else {
+        table(&report)
+    })
+}
