@@ -5,24 +5,42 @@
 //! positional uncertainty*.
 //!
 //! ## The pipeline
-//! scenario → model → kernel → arrangement → partition → H and gradient → simulator → outputs.
+//!
+//! Data flows one way: scenario → model → kernel → arrangement → partition → H and gradient →
+//! simulator → outputs. The combinatorics (arrangement, partition) never compute geometry
+//! themselves; they ask the kernel's small set of predicates and constructions, each decided
+//! exactly (a floating-point filter with a proven error bound, exact rationals when it must).
 //!
 //! | module | what it computes | paper |
 //! |---|---|---|
 //! | [`scenario`] | scenario files (JSON/TOML), validation with one message per problem | — |
-//! | [`coverage`] | the model: camera footprint, guaranteed ellipse, quality, density, Ω | eqs. (2)–(9), (12)–(13) |
-//! | [`kernel`] | exact conic predicates and constructions | — |
-//! | [`arrangement`] | sub-arcs of all guaranteed ellipses and ∂Ω, exactly ordered and classified | — |
-//! | [`coverage::partition`] | cells, common regions, neutral region, areas, H | eqs. (14)–(18) |
-//! | [`coverage::gradient`](mod@coverage::gradient), [`coverage::check`], [`coverage::local`] | ∂H/∂X_i with one-sided derivatives at ties, its finite-difference check, each agent's own computation and neighbours | eqs. (18)–(22) |
+//! | [`coverage::camera`] | agent state and limits, sensing footprint a, b, q_c, guaranteed ellipse, boundary Jacobians | eqs. (2)–(6), (9), (23)–(27) |
+//! | [`coverage::quality`], [`coverage::density`], [`coverage::region`], [`coverage::swarm`] | quality f and its derivatives, density φ, Ω, the swarm | eqs. (12)–(13), (14) |
+//! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides | — |
+//! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, and the order around each vertex | — |
+//! | [`coverage::partition`] | cells W_i, common regions W_c^l, neutral region O, their loops, areas by Green's theorem, H | eqs. (14)–(18) |
+//! | [`coverage::integrals`] | closed-form arc integrals and Gauss–Legendre quadrature for a density | — |
+//! | [`coverage::gradient`](mod@coverage::gradient) | ∂H/∂X_i, one-sided at ties of quality | eqs. (18)–(22), corrected in proofs/gradient.md |
+//! | [`coverage::check`] | finite differences of the exact H with Richardson extrapolation | — |
+//! | [`coverage::local`] | each agent's own computation from its neighbours N_i | eq. (17), remarks |
+//! | [`coverage::baseline`] | the reference code's method: polygons and polygon clipping | — |
 //! | [`sim`] | the simulator: u = K·∇H with the constraints kept, fixed or monotone steps | eqs. (7)–(11), (18)–(22) |
-//! | [`plot`] | deterministic SVG drawings: Ω, guaranteed ellipses, ground positions | section V |
-//! | [`plot::partition`] | the partition drawn exactly: cells and common regions as elliptic-arc paths, ground tracks | eqs. (14)–(16), Figs. 2, 4 |
-//! | [`plot::chart`] | line charts: H(t) of PTZ against downward-facing cameras | Figs. 3, 5 |
-//! | [`io`] | reading scenario files by extension and ellipse lists, a run's trajectory and H(t) files, atomic writes | — |
-//! | [`cli`] | the `ptzcov` command line (`eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`) | — |
+//! | [`plot`], [`plot::partition`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t) | Figs. 2–5 |
+//! | [`io`] | scenario and ellipse-list files, a run's files, atomic writes | — |
+//! | [`cli`] | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
+//! | [`benchmark`], [`workload`] | quick timings and the seeded benchmark workloads | — |
 //!
-//! Library code returns `Result` and never panics on user input.
+//! ## Equation numbers
+//!
+//! Doc comments cite equations as the project's issues do: footprint (2)–(6), kinematics
+//! (7)–(11), guaranteed region (9), quality (12)–(13), partition (14)–(16), objective (17),
+//! neighbours (the remark after 17), control law (18)–(22). A straight count of the LaTeX source numbers them
+//! differently (e.g. the guaranteed region is `eq:gsensing`, the 13th equation; the control law
+//! `eq:control_q` … `eq:control_delta`, the 23rd to 27th); where it matters, the LaTeX label is
+//! named.
+//!
+//! The mathematics the code relies on is in `proofs/` (one file per topic, each naming its
+//! tests). Library code returns `Result` and never panics on user input.
 #![deny(missing_docs)]
 
 pub mod arrangement;

@@ -86,7 +86,7 @@ fn gradient_matches_finite_differences_on_random_configurations() {
     let cases = 1500;
     for seed in 0..cases {
         let mut rng = Rng::new(seed + 7);
-        let n = 1 + (rng.next() * 8.0) as usize;
+        let n = 1 + (rng.next_f64() * 8.0) as usize;
         let s = random_swarm(seed, n);
         let p = Partition::new(&s, &Kernel::new());
         note(&p, &mut seen);
@@ -95,7 +95,7 @@ fn gradient_matches_finite_differences_on_random_configurations() {
         let agents: Vec<usize> = if seed % 10 == 0 {
             (0..n).collect()
         } else {
-            vec![(rng.next() * n as f64) as usize]
+            vec![(rng.next_f64() * n as f64) as usize]
         };
         for i in agents {
             for k in 0..6 {

@@ -195,13 +195,8 @@ proptest! {
 #[test]
 fn random_pairs_rarely_need_the_exact_path() {
     // A seeded sample: the fraction of exact fallbacks is a property of the filter, not a timing.
-    let mut s = 0x2545F4914F6CDD1Du64;
-    let mut next = move || {
-        s ^= s << 13;
-        s ^= s >> 7;
-        s ^= s << 17;
-        (s >> 11) as f64 / (1u64 << 53) as f64
-    };
+    let mut rng = ptzcov::workload::Rng::new(0x2545F4914F6CDD1D);
+    let mut next = move || rng.next_f64();
     let k = Kernel::new();
     for _ in 0..10_000 {
         let mut e = || {

@@ -81,7 +81,7 @@ pub struct AgentReport {
     /// The left derivative, given only where H is not differentiable in this agent's states.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub gradient_left: Option<StateVector>,
-    /// N_i (eq. 21): the agents whose guaranteed regions meet this agent's, increasing.
+    /// N_i (`eq:neighbors`, the remark after eq. 17): the agents whose guaranteed regions meet this agent's, increasing.
     pub neighbors: Vec<usize>,
     /// The agent's own computation of its cell, share and gradient.
     pub local: LocalReport,

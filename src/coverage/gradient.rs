@@ -250,7 +250,7 @@ fn split_flux(
     (pos, neg)
 }
 
-/// The neighbours N_i of eq. (21): agents whose guaranteed regions meet agent i's.
+/// The neighbours N_i (`eq:neighbors`, the remark after eq. 17): agents whose guaranteed regions meet agent i's.
 pub fn neighbors(p: &Partition) -> Vec<Vec<usize>> {
     let arr = &p.arrangement;
     let n = p.quality.len();

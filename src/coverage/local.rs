@@ -13,7 +13,7 @@ use crate::kernel::{Ellipse, EllipseRelation, Kernel};
 pub struct LocalView {
     /// The agent.
     pub agent: usize,
-    /// N_i (eq. 21): the agents whose guaranteed regions meet its own, increasing.
+    /// N_i (`eq:neighbors`, the remark after eq. 17): the agents whose guaranteed regions meet its own, increasing.
     pub neighbors: Vec<usize>,
     /// |W_i|.
     pub cell_area: f64,

@@ -4,7 +4,7 @@
 //! themselves.
 //!
 //! Every predicate is decided correctly for every finite input: a floating-point filter with a
-//! certified error bound ([`fe`]) answers when it can, exact rational arithmetic ([`exact`]) when
+//! certified error bound (`fe`) answers when it can, exact rational arithmetic (`exact`) when
 //! it must. [`Counters`] records how often each path was taken. The mathematics is in
 //! proofs/intersection.md.
 //!
@@ -63,16 +63,6 @@ pub struct Counters {
 }
 
 impl Counters {
-    /// Calls decided by the filter, of every kind.
-    pub fn filter_total(&self) -> u64 {
-        self.pair_filter + self.segment_filter + self.compare_filter + self.side_filter
-    }
-
-    /// Calls that needed the exact path, of every kind.
-    pub fn exact_total(&self) -> u64 {
-        self.pair_exact + self.segment_exact + self.compare_exact + self.side_exact
-    }
-
     /// What was counted since `earlier` (a snapshot of the same kernel).
     pub fn since(&self, earlier: &Counters) -> Counters {
         Counters {
@@ -84,20 +74,6 @@ impl Counters {
             compare_exact: self.compare_exact - earlier.compare_exact,
             side_filter: self.side_filter - earlier.side_filter,
             side_exact: self.side_exact - earlier.side_exact,
-        }
-    }
-
-    /// The sum of two counter sets.
-    pub fn merged(&self, o: &Counters) -> Counters {
-        Counters {
-            pair_filter: self.pair_filter + o.pair_filter,
-            pair_exact: self.pair_exact + o.pair_exact,
-            segment_filter: self.segment_filter + o.segment_filter,
-            segment_exact: self.segment_exact + o.segment_exact,
-            compare_filter: self.compare_filter + o.compare_filter,
-            compare_exact: self.compare_exact + o.compare_exact,
-            side_filter: self.side_filter + o.side_filter,
-            side_exact: self.side_exact + o.side_exact,
         }
     }
 }

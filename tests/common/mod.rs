@@ -33,23 +33,7 @@ pub fn paper_limits(r: f64) -> AgentLimits {
     }
 }
 
-/// A seeded xorshift generator of uniform numbers in [0, 1).
-pub struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Self {
-        Rng(seed.wrapping_mul(0x9E3779B97F4A7C15) | 1)
-    }
-    pub fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.next()
-    }
-}
+pub use ptzcov::workload::Rng;
 
 /// A random state inside the paper's limits with ground position in Ω.
 pub fn random_agent(rng: &mut Rng, region: &Region) -> Agent {
