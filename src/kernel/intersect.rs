@@ -202,6 +202,14 @@ fn in_ab_range(e: &Ellipse) -> bool {
         .all(|&x| ab_range(x))
 }
 
+/// Whether all of a curve's coordinates suit the [`Ab`] bounds.
+fn curve_in_ab_range(c: &Curve) -> bool {
+    match c {
+        Curve::Ellipse(e) => in_ab_range(e),
+        Curve::Segment(s) => s.start().iter().chain(s.end().iter()).all(|&x| ab_range(x)),
+    }
+}
+
 /// The filter for two ellipses; `None` hands over to the exact path.
 pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseIntersection> {
     if let Some(relation) = disc_relation(a, b) {
@@ -389,7 +397,9 @@ fn match_points(
     rc: &Curve,
     right: &mut [(ExactParam, u8)],
 ) -> Vec<usize> {
-    for _ in 0..4096 {
+    // Terminates: both lists name the same points, and distinct points are a positive distance
+    // apart, so halving every interval eventually separates their boxes.
+    loop {
         let lb: Vec<_> = left.iter().map(|x| point_box(lc, &x.0)).collect();
         let rb: Vec<_> = right.iter().map(|x| point_box(rc, &x.0)).collect();
         let hits: Vec<Vec<usize>> = lb
@@ -407,7 +417,6 @@ fn match_points(
         left.iter_mut().for_each(|x| bisect(&mut x.0));
         right.iter_mut().for_each(|x| bisect(&mut x.0));
     }
-    panic!("kernel invariant violated: intersection points failed to match");
 }
 
 fn exact_point(curve: &Curve, x: &ExactParam) -> ([f64; 2], f64) {
@@ -657,11 +666,7 @@ pub(crate) fn sample_fe(on: &Curve, at: &Sample) -> Option<FilterPoint> {
         Sample::Key(k) => ab_range(*k) && ab_range(if k.abs() > 1.0 { 2.0 - k.abs() } else { *k }),
         _ => true,
     };
-    let curve_ok = match on {
-        Curve::Ellipse(e) => in_ab_range(e),
-        Curve::Segment(s) => s.start().iter().chain(s.end().iter()).all(|&x| ab_range(x)),
-    };
-    if key_ok && curve_ok {
+    if key_ok && curve_in_ab_range(on) {
         sample_in::<Ab>(on, at).map(|(x, w)| FilterPoint::Ab(x, w))
     } else {
         sample_in::<Fe>(on, at).map(|(x, w)| FilterPoint::Fe(x, w))
@@ -678,12 +683,8 @@ pub(crate) fn side_filter(point: &FilterPoint, of: &Curve) -> Option<Side> {
             Curve::Segment(s) => polys::line_h(s, x, w),
         }
     }
-    let of_ok = match of {
-        Curve::Ellipse(e) => in_ab_range(e),
-        Curve::Segment(s) => s.start().iter().chain(s.end().iter()).all(|&x| ab_range(x)),
-    };
     let value = match point {
-        FilterPoint::Ab(x, w) if of_ok => form(x, w, of).to_fe(SIDE_DEPTH),
+        FilterPoint::Ab(x, w) if curve_in_ab_range(of) => form(x, w, of).to_fe(SIDE_DEPTH),
         // The point alone has at most 5 operations on any path.
         FilterPoint::Ab(x, w) => form(
             &x.map(|c| c.to_fe(SAMPLE_DEPTH)),

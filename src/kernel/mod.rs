@@ -177,9 +177,8 @@ impl Kernel {
 
     /// A parameter strictly between `a < b` (same curve, in key order).
     pub fn sample_between(&self, a: &Param, b: &Param) -> Sample {
-        let (alo, ahi) = a.enclosure();
+        let (_, ahi) = a.enclosure();
         let (blo, _) = b.enclosure();
-        let _ = alo;
         if ahi < blo {
             let m = 0.5 * (ahi + blo);
             if ahi < m && m < blo {
