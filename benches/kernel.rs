@@ -32,37 +32,24 @@ fn degenerate_pairs() -> Vec<(Ellipse, Ellipse)> {
     ]
 }
 
+/// Intersects `pairs` in turn, and reports how often the filter decided.
+fn bench_pairs(c: &mut Criterion, name: &str, pairs: &[(Ellipse, Ellipse)]) {
+    let k = Kernel::new();
+    c.bench_function(name, |b| {
+        let mut i = 0;
+        b.iter(|| {
+            let (p, q) = &pairs[i % pairs.len()];
+            i += 1;
+            black_box(k.intersect_ellipses(black_box(p), black_box(q)))
+        })
+    });
+    let n = k.counters();
+    eprintln!("{name}: filter {} exact {}", n.pair_filter, n.pair_exact);
+}
+
 fn pairs(c: &mut Criterion) {
-    let random = random_pairs(1000, 7);
-    let k = Kernel::new();
-    c.bench_function("kernel/random_pair", |b| {
-        let mut i = 0;
-        b.iter(|| {
-            let (p, q) = &random[i % random.len()];
-            i += 1;
-            black_box(k.intersect_ellipses(black_box(p), black_box(q)))
-        })
-    });
-    let n = k.counters();
-    eprintln!(
-        "random pairs: filter {} exact {}",
-        n.pair_filter, n.pair_exact
-    );
-    let degenerate = degenerate_pairs();
-    let k = Kernel::new();
-    c.bench_function("kernel/degenerate_pair", |b| {
-        let mut i = 0;
-        b.iter(|| {
-            let (p, q) = &degenerate[i % degenerate.len()];
-            i += 1;
-            black_box(k.intersect_ellipses(black_box(p), black_box(q)))
-        })
-    });
-    let n = k.counters();
-    eprintln!(
-        "degenerate pairs: filter {} exact {}",
-        n.pair_filter, n.pair_exact
-    );
+    bench_pairs(c, "kernel/random_pair", &random_pairs(1000, 7));
+    bench_pairs(c, "kernel/degenerate_pair", &degenerate_pairs());
 }
 
 criterion_group!(benches, pairs);
