@@ -442,10 +442,14 @@ fn segment_tangency_and_end_points() {
     assert_eq!(t.points.len(), 1);
     assert_eq!(t.points[0].multiplicity, 2);
     assert_eq!(t.points[0].point, [0.0, 1.0]);
+    assert_eq!(t.tangencies().count(), 1);
+    assert_eq!(t.through_end_points().count(), 0);
     // Through an end point of the segment (a vertex of Ω on the ellipse).
     let v = k.intersect_segment(&e, &Segment::new([2.0, 0.0], [3.0, 1.0]).unwrap());
     assert_eq!(v.points.len(), 1);
     assert_eq!(v.points[0].on_second.enclosure(), (0.0, 0.0));
+    assert_eq!(v.through_end_points().count(), 1);
+    assert_eq!(v.tangencies().count(), 0);
     // Crossing twice, the second crossing beyond the end point.
     let c = k.intersect_segment(&e, &Segment::new([0.0, 0.0], [0.0, 0.5]).unwrap());
     assert!(c.points.is_empty());

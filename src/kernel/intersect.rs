@@ -27,6 +27,22 @@ pub struct IntersectionPoint {
     pub multiplicity: u8,
 }
 
+impl SegmentIntersection {
+    /// The common points at an end point of the segment (a vertex of Ω on the ellipse), decided
+    /// exactly: the filter never certifies a parameter touching 0 or 1, so an end point is the
+    /// exact rational s = 0 or s = 1.
+    pub fn through_end_points(&self) -> impl Iterator<Item = &IntersectionPoint> {
+        self.points
+            .iter()
+            .filter(|p| matches!(p.on_second.enclosure(), (0.0, 0.0) | (1.0, 1.0)))
+    }
+
+    /// The points where the ellipse is tangent to the segment's line (multiplicity 2).
+    pub fn tangencies(&self) -> impl Iterator<Item = &IntersectionPoint> {
+        self.points.iter().filter(|p| p.multiplicity == 2)
+    }
+}
+
 /// How two ellipses meet, decided exactly.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum EllipseRelation {
