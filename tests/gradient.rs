@@ -14,7 +14,7 @@ use ptzcov::arrangement::Placement;
 use ptzcov::coverage::check::{check_gradient, richardson};
 use ptzcov::coverage::gradient::arc_flux;
 use ptzcov::coverage::integrals::ArcSpan;
-use ptzcov::coverage::local::local_view;
+use ptzcov::coverage::local::{local_view, local_views};
 use ptzcov::coverage::{
     Agent, AgentState, BoundaryVelocity, CameraMode, GaussianBump, GaussianMixture, Label,
     Partition, Swarm, gradient,
@@ -250,12 +250,17 @@ fn distributed_equals_centralized() {
         let s = random_swarm(1000 + seed, 3 + (seed as usize % 7));
         let p = Partition::new(&s, &k);
         let central = gradient(&p, &s);
+        let views = local_views(&s, &k);
         let share_sum: f64 = (0..s.agents.len())
             .map(|i| local_view(&s, i, &k).share)
             .sum();
         assert!((share_sum - p.objective()).abs() <= 1e-12 * p.objective().max(1.0));
         for i in 0..s.agents.len() {
             let local = local_view(&s, i, &k);
+            assert_eq!(
+                local, views[i],
+                "one agent's view and all views at once agree"
+            );
             assert!((local.cell_area - p.cell_area[i]).abs() <= 1e-12);
             for c in 0..6 {
                 let (a, b) = (local.gradient.value[c], central[i].value[c]);

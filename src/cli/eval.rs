@@ -3,7 +3,7 @@
 
 use super::Failure;
 use super::arrangement::ArrangementSize;
-use crate::coverage::local::local_view;
+use crate::coverage::local::local_views;
 use crate::coverage::{Loop, Partition, STATE_NAMES, Swarm, gradient, neighbors};
 use crate::kernel::{Counters, Kernel};
 use crate::plot;
@@ -153,6 +153,7 @@ impl EvalReport {
         let pieces = p.cell_pieces(loops);
         let gradients = gradient(p, swarm);
         let mut neighbors = neighbors(p);
+        let locals = local_views(swarm, kernel);
         let agents = swarm
             .agents
             .iter()
@@ -161,7 +162,7 @@ impl EvalReport {
                 let f = agent.footprint();
                 let g = &gradients[i];
                 let kink = |side| (!g.differentiable()).then_some(StateVector(side));
-                let local = local_view(swarm, i, kernel);
+                let local = &locals[i];
                 AgentReport {
                     quality: p.quality[i],
                     a: f.a,

@@ -5,7 +5,7 @@
 use super::gradient::{AgentGradient, gradient};
 use super::partition::Partition;
 use super::swarm::Swarm;
-use crate::arrangement::candidates::overlap;
+use crate::arrangement::candidates::{overlap, overlapping_pairs};
 use crate::kernel::{Ellipse, EllipseRelation, Kernel};
 
 /// What agent i computes on its own.
@@ -60,12 +60,52 @@ pub fn neighbors_of(swarm: &Swarm, i: usize, kernel: &Kernel) -> Vec<usize> {
 /// assert!((mine.gradient.value[0] - central[0].value[0]).abs() < 1e-12);
 /// ```
 pub fn local_view(swarm: &Swarm, i: usize, kernel: &Kernel) -> LocalView {
-    let neighbors = neighbors_of(swarm, i, kernel);
-    let mut sub = swarm.clone();
-    sub.agents = std::iter::once(i)
-        .chain(neighbors.iter().copied())
-        .map(|j| swarm.agents[j])
+    view_with(swarm, i, neighbors_of(swarm, i, kernel), kernel)
+}
+
+/// Every agent's view at once: the guaranteed regions are computed once and candidate
+/// neighbours come from a grid over their bounding boxes, so this is near linear in the number
+/// of agents; each view is the same as [`local_view`]'s.
+pub fn local_views(swarm: &Swarm, kernel: &Kernel) -> Vec<LocalView> {
+    let ellipses = swarm.guaranteed_ellipses();
+    let present: Vec<usize> = (0..ellipses.len())
+        .filter(|&i| ellipses[i].is_some())
         .collect();
+    let boxes: Vec<_> = present
+        .iter()
+        .map(|&i| ellipses[i].expect("present").bbox())
+        .collect();
+    let mut neighbors = vec![Vec::new(); ellipses.len()];
+    for (a, b) in overlapping_pairs(&boxes) {
+        let (i, j) = (present[a], present[b]);
+        let (ei, ej) = (ellipses[i].expect("present"), ellipses[j].expect("present"));
+        if regions_meet(kernel, &ei, &ej) {
+            neighbors[i].push(j);
+            neighbors[j].push(i);
+        }
+    }
+    neighbors
+        .into_iter()
+        .enumerate()
+        .map(|(i, mut n)| {
+            n.sort_unstable();
+            view_with(swarm, i, n, kernel)
+        })
+        .collect()
+}
+
+/// Agent `i`'s view given its neighbours (increasing).
+fn view_with(swarm: &Swarm, i: usize, neighbors: Vec<usize>, kernel: &Kernel) -> LocalView {
+    let sub = Swarm {
+        region: swarm.region.clone(),
+        agents: std::iter::once(i)
+            .chain(neighbors.iter().copied())
+            .map(|j| swarm.agents[j])
+            .collect(),
+        camera: swarm.camera,
+        quality_fn: swarm.quality_fn.clone(),
+        density: swarm.density.clone(),
+    };
     let p = Partition::new(&sub, kernel);
     let g = gradient(&p, &sub)[0];
     let tied: f64 = p
