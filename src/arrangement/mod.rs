@@ -4,12 +4,14 @@
 //! [`Kernel`]. The classification rule is in proofs/partition.md.
 
 pub mod candidates;
+pub mod check;
 mod rotation;
 
-pub use rotation::HalfEdge;
+pub use rotation::{HalfEdge, Turn};
 
 use crate::kernel::{
-    Curve, Ellipse, EllipseRelation, IntersectionPoint, Kernel, Param, Sample, Segment, Side,
+    Curve, Ellipse, EllipseRelation, IntersectionPoint, Kernel, Param, RefinedParam, Sample,
+    Segment, Side,
 };
 use candidates::{overlap, overlapping_pairs};
 use smallvec::SmallVec;
@@ -52,8 +54,11 @@ pub struct Edge {
     pub start: f64,
     /// End parameter, greater than `start` (angles unwrapped).
     pub end: f64,
-    /// On an ellipse, (cos, sin) of `start` and of `end`, from the exact keys.
+    /// On an ellipse, (cos, sin) of `start` and of `end`, to `f64` precision
+    /// ([`Kernel::refine`]).
     pub cos_sin: [[f64; 2]; 2],
+    /// Where the parameters of its start and end vertices are kept.
+    params: [Option<ParamRef>; 2],
     /// Where [`Arrangement::inside`] keeps the ellipse curves strictly containing the sub-arc.
     pub(crate) inside: std::ops::Range<usize>,
     /// Where it lies relative to Ω.
@@ -72,6 +77,15 @@ impl Edge {
             end_cs: self.cos_sin[1],
         }
     }
+}
+
+/// Where a vertex's exact parameter on a curve is kept: which of the kernel's answers, which point
+/// of it, and which of its two curves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+struct ParamRef {
+    list: u32,
+    index: u32,
+    first: bool,
 }
 
 /// Two curves meeting at a vertex, with their intersection multiplicity there.
@@ -132,6 +146,8 @@ pub struct Arrangement {
     pub curve_of_input: Vec<usize>,
     /// The containment sets of all sub-arcs, end to end.
     containment: Vec<usize>,
+    /// The kernel's answers, each common point with its parameters on both curves.
+    points: Vec<Vec<IntersectionPoint>>,
 }
 
 /// Union–find with the smallest index as representative.
@@ -155,15 +171,19 @@ impl Dsu {
     }
 }
 
-/// A sub-arc before it is stored: end vertices, parameter range with (cos, sin) at its ends, and
-/// a sample.
-type Span = (
-    Option<usize>,
-    Option<usize>,
-    [f64; 2],
-    [[f64; 2]; 2],
-    Sample,
-);
+/// A sub-arc before it is stored.
+struct Span {
+    /// End vertices.
+    ends: [Option<usize>; 2],
+    /// Parameter range.
+    range: [f64; 2],
+    /// (cos, sin) at its ends.
+    cos_sin: [[f64; 2]; 2],
+    /// Where the end vertices' parameters are kept.
+    params: [Option<ParamRef>; 2],
+    /// A parameter strictly inside it.
+    sample: Sample,
+}
 
 /// A point of one curve met by another curve: the kernel's point `point`, seen from its first
 /// or second curve.
@@ -233,6 +253,14 @@ impl Collector {
         if i.first { &p.on_first } else { &p.on_second }
     }
 
+    fn param_ref(i: &Incidence) -> ParamRef {
+        ParamRef {
+            list: i.list,
+            index: i.index,
+            first: i.first,
+        }
+    }
+
     fn multiplicity(&self, i: &Incidence) -> u8 {
         self.point(i).multiplicity
     }
@@ -244,8 +272,7 @@ struct Scratch {
     spans: Vec<Span>,
     inside: Vec<usize>,
     vertices: Vec<usize>,
-    angles: Vec<f64>,
-    cos_sin: Vec<[f64; 2]>,
+    refined: Vec<RefinedParam>,
 }
 
 /// `neighbors` as ranges into one list: the curves each curve was paired with.
@@ -464,6 +491,7 @@ impl Arrangement {
             edges: Vec::with_capacity(positions.len() + n_ell),
             containment: Vec::with_capacity(2 * positions.len() + n_ell),
             curve_of_input,
+            points: Vec::new(),
         };
         let mut scratch = Scratch::default();
         for c in 0..arr.curves.len() {
@@ -495,7 +523,24 @@ impl Arrangement {
             }
         }
         arr.place(kernel, n_ell, edges_in);
+        arr.points = col.lists;
+        #[cfg(debug_assertions)]
+        if let Err(e) = arr.check(&Kernel::new()) {
+            // A fresh kernel, so the checks are not counted as the build's work.
+            panic!("arrangement invariant violated: {e}");
+        }
         arr
+    }
+
+    /// The exact parameters, on its own curve, of the start and end vertices of sub-arc `e`
+    /// (`None` for a closed curve that meets nothing).
+    pub fn end_params(&self, e: usize) -> [Option<&Param>; 2] {
+        self.edges[e].params.map(|r| {
+            r.map(|r| {
+                let p = &self.points[r.list as usize][r.index as usize];
+                if r.first { &p.on_first } else { &p.on_second }
+            })
+        })
     }
 
     /// The ellipse curves (indices into `curves`) that strictly contain sub-arc `e`, increasing.
@@ -517,7 +562,6 @@ impl Arrangement {
         n_ell: usize,
     ) {
         let curve = self.curves[c].curve;
-        let is_ellipse = matches!(curve, Curve::Ellipse(_));
         let param = |i: usize| col.param(&ps[i].inc);
         let vs = &scratch.vertices;
         let k = ps.len();
@@ -525,39 +569,55 @@ impl Arrangement {
         spans.clear();
         if k == 0 {
             let pi = std::f64::consts::PI;
-            spans.push((None, None, [-pi, pi], [[-1.0, 0.0]; 2], Sample::Key(0.0)));
+            spans.push(Span {
+                ends: [None, None],
+                range: [-pi, pi],
+                cos_sin: [[-1.0, 0.0]; 2],
+                params: [None, None],
+                sample: Sample::Key(0.0),
+            });
         } else {
-            let (angles, cs) = (&mut scratch.angles, &mut scratch.cos_sin);
-            angles.clear();
-            angles.extend((0..k).map(|i| param(i).angle()));
-            cs.clear();
-            cs.extend((0..k).map(|i| {
-                if is_ellipse {
-                    param(i).cos_sin()
-                } else {
-                    [0.0; 2]
-                }
-            }));
-            for i in 0..k - 1 {
-                let s = kernel.sample_between(param(i), param(i + 1));
-                spans.push((
-                    Some(vs[i]),
-                    Some(vs[i + 1]),
-                    [angles[i], angles[i + 1]],
-                    [cs[i], cs[i + 1]],
-                    s,
-                ));
+            // End points to f64 precision on an ellipse, kept in the exact order (a refined
+            // value never passes its predecessor's).
+            let refined = &mut scratch.refined;
+            refined.clear();
+            for pos in ps {
+                let at = col.param(&pos.inc);
+                let r = match &curve {
+                    Curve::Ellipse(e) => {
+                        kernel.refine(e, &self.curves[pos.inc.other as usize].curve, at)
+                    }
+                    Curve::Segment(_) => RefinedParam {
+                        key: at.key(),
+                        angle: at.key(),
+                        cos_sin: [0.0; 2],
+                    },
+                };
+                let r = match refined.last() {
+                    Some(prev) if prev.key > r.key => *prev,
+                    _ => r,
+                };
+                refined.push(r);
             }
-            if is_ellipse {
-                let s = kernel.sample_wrapping(param(0), param(k - 1));
+            let pref = |i: usize| Some(Collector::param_ref(&ps[i].inc));
+            for i in 0..k - 1 {
+                spans.push(Span {
+                    ends: [Some(vs[i]), Some(vs[i + 1])],
+                    range: [refined[i].angle, refined[i + 1].angle],
+                    cos_sin: [refined[i].cos_sin, refined[i + 1].cos_sin],
+                    params: [pref(i), pref(i + 1)],
+                    sample: kernel.sample_between(param(i), param(i + 1)),
+                });
+            }
+            if matches!(curve, Curve::Ellipse(_)) {
                 let tau = 2.0 * std::f64::consts::PI;
-                spans.push((
-                    Some(vs[k - 1]),
-                    Some(vs[0]),
-                    [angles[k - 1], angles[0] + tau],
-                    [cs[k - 1], cs[0]],
-                    s,
-                ));
+                spans.push(Span {
+                    ends: [Some(vs[k - 1]), Some(vs[0])],
+                    range: [refined[k - 1].angle, refined[0].angle + tau],
+                    cos_sin: [refined[k - 1].cos_sin, refined[0].cos_sin],
+                    params: [pref(k - 1), pref(0)],
+                    sample: kernel.sample_wrapping(param(0), param(k - 1)),
+                });
             }
         }
         // Containment: direct side tests on the first sub-arc, then a curve met with odd
@@ -565,7 +625,7 @@ impl Arrangement {
         let inside = &mut scratch.inside;
         inside.clear();
         if let Some(first) = spans.first() {
-            let at = kernel.sample_point(&curve, &first.4);
+            let at = kernel.sample_point(&curve, &first.sample);
             inside.extend(neighbors.iter().copied().filter(|&x| {
                 x < n_ell && kernel.side_at(&at, &self.curves[x].curve) == Side::Inside
             }));
@@ -573,7 +633,8 @@ impl Arrangement {
         inside.sort_unstable();
         inside.dedup();
         self.curves[c].edges.reserve_exact(spans.len());
-        for (idx, (from, to, [start, end], cos_sin, sample)) in spans.drain(..).enumerate() {
+        for (idx, span) in spans.drain(..).enumerate() {
+            let [from, to] = span.ends;
             if idx > 0 {
                 for &(other, m) in &meets[ps[idx].meets.clone()] {
                     if other < n_ell && m % 2 == 1 {
@@ -593,12 +654,13 @@ impl Arrangement {
                 curve: c,
                 from,
                 to,
-                start,
-                end,
-                cos_sin,
+                start: span.range[0],
+                end: span.range[1],
+                cos_sin: span.cos_sin,
+                params: span.params,
                 inside: range,
                 placement: Placement::Inside,
-                sample,
+                sample: span.sample,
             });
             self.curves[c].edges.push(e);
             if let Some(v) = from {

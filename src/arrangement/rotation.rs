@@ -154,7 +154,59 @@ impl Local<'_> {
     }
 }
 
+/// How a path turns at a vertex from the direction it arrives in to the one it leaves in, the
+/// exterior angle α ∈ (−π, π]: strictly left or right of straight on (a transversal crossing),
+/// straight on (α = 0, possibly infinitesimally off at a tangency), or a cusp (α = ±π, its sign
+/// the side the leaving sub-arc bends to).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Turn {
+    /// 0 < α < π.
+    Left,
+    /// −π < α < 0.
+    Right,
+    /// α = 0.
+    Straight,
+    /// α = π: the path doubles back, turning counter-clockwise.
+    CuspLeft,
+    /// α = −π: the path doubles back, turning clockwise.
+    CuspRight,
+}
+
 impl Arrangement {
+    /// How a path arriving at vertex `v` along half-edge `arriving` and leaving along `leaving`
+    /// turns there, from the exact order around `v` (§5 of proofs/partition.md): relative to
+    /// r = the arrival reversed, a transversal upper germ is a right turn, a lower one a left
+    /// turn; an antiparallel germ goes straight on; a parallel one is a cusp, counter-clockwise
+    /// when it lies clockwise of r.
+    pub fn turn(&self, kernel: &Kernel, v: usize, arriving: HalfEdge, leaving: HalfEdge) -> Turn {
+        let local = Local {
+            arr: self,
+            kernel,
+            v,
+        };
+        let r = arriving.twin();
+        match local.bucket(&self.germ(r), &self.germ(leaving)) {
+            Bucket::Upper => Turn::Right,
+            Bucket::Lower => Turn::Left,
+            Bucket::AntiAbove | Bucket::AntiOn | Bucket::AntiBelow => Turn::Straight,
+            Bucket::ParallelAbove | Bucket::ParallelBelow => {
+                if self.lies_below(kernel, v, r, leaving) {
+                    Turn::CuspLeft
+                } else {
+                    Turn::CuspRight
+                }
+            }
+        }
+    }
+
+    fn germ(&self, he: HalfEdge) -> Germ {
+        Germ {
+            he,
+            curve: self.edges[he.edge].curve,
+            dir: if he.forward { 1 } else { -1 },
+        }
+    }
+
     /// Whether half-edge `h` leaving vertex `v` lies clockwise of `r` (also leaving `v`) by less
     /// than a half turn, infinitesimally so when the two are tangent: its counter-clockwise angle
     /// from `r`'s direction is in (π, 2π).
@@ -164,15 +216,7 @@ impl Arrangement {
             kernel,
             v,
         };
-        let germ = |he: HalfEdge| {
-            let curve = self.edges[he.edge].curve;
-            Germ {
-                he,
-                curve,
-                dir: if he.forward { 1 } else { -1 },
-            }
-        };
-        let (gr, gh) = (germ(r), germ(h));
+        let (gr, gh) = (self.germ(r), self.germ(h));
         let (br, bh) = (local.bucket(&gr, &gr), local.bucket(&gr, &gh));
         // r itself bends off ℓ: within its own class, h is below r when it comes first.
         if br == bh {

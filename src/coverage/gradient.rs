@@ -114,6 +114,8 @@ fn top_quality(p: &Partition, curves: impl Iterator<Item = usize>) -> f64 {
 pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
     let arr = &p.arrangement;
     let density = swarm.density.constant();
+    // The partition's ellipses are in its local frame; the density is the user's.
+    let local_density = p.frame.density(&*swarm.density);
     (0..swarm.agents.len())
         .map(|i| {
             let agent = &swarm.agents[i];
@@ -146,7 +148,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                     }
                     let flux = match density {
                         Some(rho) => arc_flux(&e, &vel, &edge.span()).map(|x| rho * x),
-                        None => arc_flux_weighted(&e, &vel, edge.start, edge.end, &*swarm.density),
+                        None => arc_flux_weighted(&e, &vel, edge.start, edge.end, &local_density),
                     };
                     if d_out == d_in {
                         for k in 0..6 {
@@ -155,7 +157,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                         }
                     } else {
                         let (pos, neg) =
-                            split_flux(&e, &vel, edge.start, edge.end, &*swarm.density, density);
+                            split_flux(&e, &vel, edge.start, edge.end, &local_density, density);
                         for k in 0..6 {
                             right[k] += d_out * pos[k] + d_in * neg[k];
                             left[k] += d_in * pos[k] + d_out * neg[k];

@@ -31,18 +31,23 @@ impl ArcSpan {
     }
 }
 
-/// ½∫(x dy − y dx) along the arc φ₁ → φ₂ of c + M·u(φ):
-/// ½[c × M(u(φ₂) − u(φ₁)) + det M·(φ₂ − φ₁)].
+/// ½∫((x − o) × dx) along the arc φ₁ → φ₂ of c + M·u(φ), about the point o = `about`:
+/// ½[(c − o) × M(u(φ₂) − u(φ₁)) + det M·(φ₂ − φ₁)]. Summed over a closed boundary it is the
+/// enclosed area for any o; an o near the arc (its own centre, or the centre of the ellipse
+/// containing the region) keeps every term as small as the ellipse, so nothing cancels at large
+/// coordinates (proofs/partition.md §3).
 ///
 /// ```
 /// use ptzcov::coverage::integrals::{ArcSpan, ellipse_arc_area};
 /// use ptzcov::kernel::Ellipse;
 /// let e = Ellipse::from_axes([3.0, -1.0], 2.0, 1.0, 0.4).unwrap();
-/// let full = ellipse_arc_area(&e, &ArcSpan::new(-1.0, -1.0 + 2.0 * std::f64::consts::PI));
-/// assert!((full - 2.0 * std::f64::consts::PI).abs() < 1e-12);
+/// let full = ArcSpan::new(-1.0, -1.0 + 2.0 * std::f64::consts::PI);
+/// assert!((ellipse_arc_area(&e, &full, [0.0, 0.0]) - 2.0 * std::f64::consts::PI).abs() < 1e-12);
+/// assert!((ellipse_arc_area(&e, &full, e.center()) - 2.0 * std::f64::consts::PI).abs() < 1e-15);
 /// ```
-pub fn ellipse_arc_area(e: &Ellipse, arc: &ArcSpan) -> f64 {
+pub fn ellipse_arc_area(e: &Ellipse, arc: &ArcSpan, about: [f64; 2]) -> f64 {
     let (c, m) = (e.center(), e.matrix());
+    let c = [c[0] - about[0], c[1] - about[1]];
     let (du, dv) = (
         arc.end_cs[0] - arc.start_cs[0],
         arc.end_cs[1] - arc.start_cs[1],
@@ -51,7 +56,8 @@ pub fn ellipse_arc_area(e: &Ellipse, arc: &ArcSpan) -> f64 {
     0.5 * (c[0] * w[1] - c[1] * w[0] + e.det() * (arc.end - arc.start))
 }
 
-/// ½(p × q) for the segment from `p` to `q`.
+/// ½(p × q) for the segment from `p` to `q`, both relative to the point the area is taken
+/// about.
 pub fn segment_area(p: [f64; 2], q: [f64; 2]) -> f64 {
     0.5 * (p[0] * q[1] - p[1] * q[0])
 }

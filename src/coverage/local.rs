@@ -39,7 +39,7 @@ fn regions_meet(kernel: &Kernel, a: &Ellipse, b: &Ellipse) -> bool {
 /// N_i for agent `i`: found with exact intersection tests against every other agent's region
 /// (bounding boxes first).
 pub fn neighbors_of(swarm: &Swarm, i: usize, kernel: &Kernel) -> Vec<usize> {
-    let ellipses = swarm.guaranteed_ellipses();
+    let ellipses = swarm.guaranteed_ellipses_in(&swarm.frame().0);
     let Some(own) = ellipses[i] else {
         return Vec::new();
     };
@@ -67,7 +67,7 @@ pub fn local_view(swarm: &Swarm, i: usize, kernel: &Kernel) -> LocalView {
 /// neighbours come from a grid over their bounding boxes, so this is near linear in the number
 /// of agents; each view is the same as [`local_view`]'s.
 pub fn local_views(swarm: &Swarm, kernel: &Kernel) -> Vec<LocalView> {
-    let ellipses = swarm.guaranteed_ellipses();
+    let ellipses = swarm.guaranteed_ellipses_in(&swarm.frame().0);
     let present: Vec<usize> = (0..ellipses.len())
         .filter(|&i| ellipses[i].is_some())
         .collect();

@@ -1,13 +1,15 @@
 //! The paper's partition (eqs. 14–16 and the remarks after eq. 17): cells W_i, common regions
-//! W_c^l, the neutral region O, each as labelled sub-arcs of the arrangement and as closed,
-//! oriented boundary loops; exact areas by Green's theorem and the objective H (eq. 17).
+//! W_c^l, the neutral region O, each as labelled sub-arcs of the arrangement; exact areas by
+//! Green's theorem, each label's taken about a point of its own, and the objective H (eq. 17).
+//! Its boundary loops are in [`super::loops`], its invariants in [`super::invariants`].
 //! proofs/partition.md derives the classification rule and the area identity.
 
 use super::density::Density;
+use super::frame::Frame;
 use super::integrals::{ellipse_arc_area, ellipse_arc_density, segment_area, segment_density};
 use super::region::Region;
 use super::swarm::Swarm;
-use crate::arrangement::{Arrangement, HalfEdge, Placement};
+use crate::arrangement::{Arrangement, Passage, Placement};
 use crate::kernel::{Counters, Curve, Ellipse, Kernel};
 use std::collections::BTreeMap;
 
@@ -34,23 +36,13 @@ pub struct CommonRegion {
     pub quality: f64,
 }
 
-/// A closed boundary loop of one label, traversed with the label on its left.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Loop {
-    /// The region it bounds.
-    pub label: Label,
-    /// Its half-edges in order.
-    pub half_edges: Vec<HalfEdge>,
-    /// Outer boundary (counter-clockwise) or hole (clockwise), decided by its turning number.
-    pub outer: bool,
-    /// Signed area (positive for outer boundaries).
-    pub area: f64,
-}
-
 /// The partition of Ω for one swarm configuration.
 #[derive(Debug, Clone)]
 pub struct Partition {
-    /// The arrangement of the guaranteed ellipses and ∂Ω.
+    /// The frame its geometry is in: the arrangement's coordinates are local
+    /// ([`Frame::to_user`] maps them back).
+    pub frame: Frame,
+    /// The arrangement of the guaranteed ellipses and ∂Ω, in local coordinates.
     pub arrangement: Arrangement,
     /// For each agent, the arrangement curve of its guaranteed ellipse (`None`: empty region).
     pub curve_of_agent: Vec<Option<usize>>,
@@ -74,6 +66,8 @@ pub struct Partition {
     pub common_mass: Vec<f64>,
     /// The kernel's counters for building this partition.
     pub counters: Counters,
+    /// Ω's first vertex (local): the point the neutral region's area is taken about.
+    anchor: [f64; 2],
 }
 
 /// Labels the sides of sub-arcs from the agents covering them (eqs. 14–16).
@@ -128,9 +122,11 @@ impl Partition {
     /// ```
     pub fn new(swarm: &Swarm, kernel: &Kernel) -> Partition {
         let quality: Vec<f64> = (0..swarm.agents.len()).map(|i| swarm.quality(i)).collect();
-        Partition::build(
-            &swarm.region,
-            &swarm.guaranteed_ellipses(),
+        let (frame, region) = swarm.frame();
+        Partition::build_in(
+            frame,
+            &region,
+            &swarm.guaranteed_ellipses_in(&frame),
             quality,
             &*swarm.density,
             kernel,
@@ -138,8 +134,28 @@ impl Partition {
     }
 
     /// The partition of `region` by the guaranteed ellipses `ellipses` (`None`: empty) with
-    /// qualities `quality`, one per agent.
+    /// qualities `quality`, one per agent, all in the user's coordinates.
     pub fn build(
+        region: &Region,
+        ellipses: &[Option<Ellipse>],
+        quality: Vec<f64>,
+        density: &dyn Density,
+        kernel: &Kernel,
+    ) -> Partition {
+        Partition::build_in(
+            Frame::identity(),
+            region,
+            ellipses,
+            quality,
+            density,
+            kernel,
+        )
+    }
+
+    /// [`Partition::build`] with `region` and `ellipses` given in `frame`'s local coordinates;
+    /// `density` is the user's (it is evaluated at user points).
+    pub fn build_in(
+        frame: Frame,
         region: &Region,
         ellipses: &[Option<Ellipse>],
         quality: Vec<f64>,
@@ -201,6 +217,7 @@ impl Partition {
             curve_of_agent[agent] = Some(arrangement.curve_of_input[k]);
         }
         let mut p = Partition {
+            frame,
             arrangement,
             curve_of_agent,
             sides,
@@ -213,9 +230,15 @@ impl Partition {
             cell_mass: Vec::new(),
             common_mass: Vec::new(),
             counters: Counters::default(),
+            anchor: region.vertices()[0],
         };
         p.common_area = vec![0.0; p.common.len()];
-        let area = p.integrate(&|e| p.edge_area(e));
+        let area = p.integrate(&mut |e, sides| {
+            sides.map(|label| match label {
+                Label::Outside => 0.0,
+                _ => p.edge_area(e, p.reference(label)),
+            })
+        });
         (p.cell_area, p.common_area, p.neutral_area) = area;
         match density.constant() {
             Some(c) => {
@@ -223,47 +246,122 @@ impl Partition {
                 p.common_mass = p.common_area.iter().map(|a| c * a).collect();
             }
             None => {
-                let (cells, commons, _) = p.integrate(&|e| p.edge_density(e, density));
+                let local = frame.density(density);
+                let (cells, commons, _) = p.integrate(&mut |e, _| {
+                    let v = p.edge_density(e, &local);
+                    [v, v]
+                });
                 (p.cell_mass, p.common_mass) = (cells, commons);
             }
         }
         p.counters = kernel.counters().since(&before);
+        #[cfg(debug_assertions)]
+        {
+            // A fresh kernel, so the checks are not counted as the build's work.
+            let k = Kernel::new();
+            if let Err(e) = p.check_own(&k, &p.arrangement.rotations(&k)) {
+                panic!("partition invariant violated: {e}");
+            }
+        }
         p
     }
 
-    /// ½∮(x dy − y dx) along sub-arc `e`, in its direction.
-    pub fn edge_area(&self, e: usize) -> f64 {
+    /// The point the area of `label` is taken about: the centre of the ellipse of its agent (of
+    /// its first tied agent for a common region), which contains it; Ω's first vertex for the
+    /// neutral region.
+    pub fn reference(&self, label: Label) -> [f64; 2] {
+        let centre = |i: usize| {
+            self.curve_of_agent[i].map(|c| match self.arrangement.curves[c].curve {
+                Curve::Ellipse(e) => e.center(),
+                Curve::Segment(_) => unreachable!("agents own ellipses"),
+            })
+        };
+        match label {
+            Label::Cell(i) => centre(i),
+            Label::Common(k) => centre(self.common[k].agents[0]),
+            Label::Neutral | Label::Outside => None,
+        }
+        .unwrap_or(self.anchor)
+    }
+
+    /// ½∫((x − o) × dx) along sub-arc `e` in its direction, about o = `about`.
+    pub fn edge_area(&self, e: usize, about: [f64; 2]) -> f64 {
         let ed = &self.arrangement.edges[e];
         match &self.arrangement.curves[ed.curve].curve {
-            Curve::Ellipse(el) => ellipse_arc_area(el, &ed.span()),
-            Curve::Segment(s) => segment_area(s.point(ed.start), s.point(ed.end)),
+            Curve::Ellipse(el) => ellipse_arc_area(el, &ed.span(), about),
+            Curve::Segment(_) => {
+                let [a, b] = self.end_points(e, about);
+                segment_area(a, b)
+            }
         }
     }
 
-    /// ∮ Φ dy along sub-arc `e` for density `d`.
+    /// The end points of sub-arc `e` (a piece of ∂Ω) relative to `about`.
+    fn end_points(&self, e: usize, about: [f64; 2]) -> [[f64; 2]; 2] {
+        let ed = &self.arrangement.edges[e];
+        [ed.from, ed.to].map(|v| self.vertex_offset(v.expect("edges of Ω have vertices"), about))
+    }
+
+    /// Vertex `v` relative to `about`, to f64 precision: through an ellipse passing through it
+    /// ([`Partition::passage_offset`]); a vertex of Ω only (no ellipse) is an exact point.
+    pub fn vertex_offset(&self, v: usize, about: [f64; 2]) -> [f64; 2] {
+        let vertex = &self.arrangement.vertices[v];
+        vertex
+            .passages
+            .iter()
+            .find_map(|p| self.passage_offset(v, p, about))
+            .unwrap_or([vertex.point[0] - about[0], vertex.point[1] - about[1]])
+    }
+
+    /// Vertex `v` relative to `about` as seen from the ellipse of passage `pass`:
+    /// (c − o) + M·u(φ) with its refined parameter there, every term as small as the ellipse
+    /// when o is near it; `None` for an edge of Ω.
+    pub fn passage_offset(&self, v: usize, pass: &Passage, about: [f64; 2]) -> Option<[f64; 2]> {
+        let arr = &self.arrangement;
+        let Curve::Ellipse(el) = arr.curves[pass.curve].curve else {
+            return None;
+        };
+        let cs = match (pass.leaving, pass.arriving) {
+            (Some(e), _) => arr.edges[e].cos_sin[0],
+            (None, Some(e)) => arr.edges[e].cos_sin[1],
+            (None, None) => unreachable!("vertex {v}: a passage with no sub-arc"),
+        };
+        let (c, m) = (el.center(), el.matrix());
+        Some([0, 1].map(|k| (c[k] - about[k]) + (m[k][0] * cs[0] + m[k][1] * cs[1])))
+    }
+
+    /// ∮ Φ dy along sub-arc `e` for density `d` (a function of local points).
     fn edge_density(&self, e: usize, d: &dyn Density) -> f64 {
         let ed = &self.arrangement.edges[e];
         match &self.arrangement.curves[ed.curve].curve {
             Curve::Ellipse(el) => ellipse_arc_density(el, ed.start, ed.end, d),
-            Curve::Segment(s) => segment_density(s.point(ed.start), s.point(ed.end), d),
+            Curve::Segment(_) => {
+                let [a, b] = self.end_points(e, [0.0, 0.0]);
+                segment_density(a, b, d)
+            }
         }
     }
 
-    /// Sums a boundary integral over each label: +I on a sub-arc's left, −I on its right.
-    fn integrate(&self, f: &dyn Fn(usize) -> f64) -> (Vec<f64>, Vec<f64>, f64) {
+    /// Sums a boundary integral over each label: `f(e, [left, right])` gives sub-arc `e`'s
+    /// integral for its left and its right label; the first is added to the left label, the
+    /// second subtracted from the right one.
+    fn integrate(
+        &self,
+        f: &mut dyn FnMut(usize, [Label; 2]) -> [f64; 2],
+    ) -> (Vec<f64>, Vec<f64>, f64) {
         let mut cells = vec![0.0; self.quality.len()];
         let mut commons = vec![0.0; self.common.len()];
         let mut neutral = 0.0;
-        for (e, [l, r]) in self.sides.iter().enumerate() {
+        for (e, &[l, r]) in self.sides.iter().enumerate() {
             if l == r {
                 continue;
             }
-            let v = f(e);
-            for (label, sign) in [(l, 1.0), (r, -1.0)] {
+            let v = f(e, [l, r]);
+            for (label, v) in [(l, v[0]), (r, -v[1])] {
                 match label {
-                    Label::Cell(i) => cells[*i] += sign * v,
-                    Label::Common(k) => commons[*k] += sign * v,
-                    Label::Neutral => neutral += sign * v,
+                    Label::Cell(i) => cells[i] += v,
+                    Label::Common(k) => commons[k] += v,
+                    Label::Neutral => neutral += v,
                     Label::Outside => {}
                 }
             }
@@ -308,160 +406,5 @@ impl Partition {
     pub fn regions_inside(&self) -> bool {
         let arr = &self.arrangement;
         arr.edges.iter().all(|e| e.placement != Placement::Outside)
-    }
-
-    /// The label on the left of a half-edge.
-    pub fn left_of(&self, h: HalfEdge) -> Label {
-        self.sides[h.edge][if h.forward { 0 } else { 1 }]
-    }
-
-    fn is_boundary(&self, e: usize) -> bool {
-        self.sides[e][0] != self.sides[e][1]
-    }
-
-    fn target(&self, h: HalfEdge) -> Option<usize> {
-        let e = &self.arrangement.edges[h.edge];
-        if h.forward { e.to } else { e.from }
-    }
-
-    fn leaving(&self, v: usize) -> impl Iterator<Item = HalfEdge> + '_ {
-        self.arrangement.vertices[v].passages.iter().flat_map(|p| {
-            let out = p.leaving.map(|e| HalfEdge {
-                edge: e,
-                forward: true,
-            });
-            let back = p.arriving.map(|e| HalfEdge {
-                edge: e,
-                forward: false,
-            });
-            out.into_iter().chain(back)
-        })
-    }
-
-    /// The boundary loops of every label inside Ω, each traversed with its label on the left.
-    /// Where a region touches itself at a vertex, the next sub-arc is the first clockwise from
-    /// the arrival direction in the exact order around the vertex.
-    pub fn loops(&self, kernel: &Kernel) -> Vec<Loop> {
-        let mut seen = vec![[false; 2]; self.sides.len()];
-        let mut out = Vec::new();
-        for e in 0..self.sides.len() {
-            for forward in [true, false] {
-                let start = HalfEdge { edge: e, forward };
-                let label = self.left_of(start);
-                if !self.is_boundary(e) || label == Label::Outside || seen[e][(!forward) as usize] {
-                    continue;
-                }
-                let mut hes = Vec::new();
-                let mut cur = start;
-                loop {
-                    seen[cur.edge][(!cur.forward) as usize] = true;
-                    hes.push(cur);
-                    let Some(v) = self.target(cur) else { break };
-                    let next = self.next_on_boundary(kernel, v, cur, label);
-                    if next == start || seen[next.edge][(!next.forward) as usize] {
-                        break;
-                    }
-                    cur = next;
-                }
-                let area = hes
-                    .iter()
-                    .map(|h| if h.forward { 1.0 } else { -1.0 } * self.edge_area(h.edge))
-                    .sum();
-                let outer = self.turning(kernel, &hes) > 0.0;
-                out.push(Loop {
-                    label,
-                    half_edges: hes,
-                    outer,
-                    area,
-                });
-            }
-        }
-        out
-    }
-
-    fn next_on_boundary(&self, kernel: &Kernel, v: usize, cur: HalfEdge, label: Label) -> HalfEdge {
-        let ok = |h: &HalfEdge| self.is_boundary(h.edge) && self.left_of(*h) == label;
-        let candidates: Vec<HalfEdge> = self.leaving(v).filter(ok).collect();
-        if candidates.len() == 1 {
-            return candidates[0];
-        }
-        let rot = self.arrangement.rotation(kernel, v);
-        let i = rot
-            .iter()
-            .position(|h| *h == cur.twin())
-            .expect("arrival is around its vertex");
-        (1..rot.len())
-            .map(|k| rot[(i + rot.len() - k) % rot.len()])
-            .find(ok)
-            .expect("a boundary continues")
-    }
-
-    /// Tangent direction of a half-edge at its start (`at_end = false`) or end.
-    fn tangent(&self, h: HalfEdge, at_end: bool) -> [f64; 2] {
-        let ed = &self.arrangement.edges[h.edge];
-        let sign = if h.forward { 1.0 } else { -1.0 };
-        match &self.arrangement.curves[ed.curve].curve {
-            Curve::Ellipse(el) => {
-                let phi = if at_end == h.forward {
-                    ed.end
-                } else {
-                    ed.start
-                };
-                let (s, c) = phi.sin_cos();
-                let m = el.matrix();
-                [
-                    sign * (-m[0][0] * s + m[0][1] * c),
-                    sign * (-m[1][0] * s + m[1][1] * c),
-                ]
-            }
-            Curve::Segment(sg) => {
-                let (p, q) = (sg.start(), sg.end());
-                [sign * (q[0] - p[0]), sign * (q[1] - p[1])]
-            }
-        }
-    }
-
-    /// Total turning of a closed loop: ±2π for a simple one. Arc turning is exact up to
-    /// rounding; at a vertex whose turn is near ±π the sign comes from the exact vertex order.
-    fn turning(&self, kernel: &Kernel, hes: &[HalfEdge]) -> f64 {
-        let tau = 2.0 * std::f64::consts::PI;
-        let mut total = 0.0;
-        for (k, &h) in hes.iter().enumerate() {
-            let ed = &self.arrangement.edges[h.edge];
-            if let Curve::Ellipse(_) = self.arrangement.curves[ed.curve].curve {
-                let (a, b) = (
-                    self.tangent(HalfEdge { forward: true, ..h }, false),
-                    self.tangent(HalfEdge { forward: true, ..h }, true),
-                );
-                let mut d = b[1].atan2(b[0]) - a[1].atan2(a[0]);
-                let span = ed.end - ed.start;
-                d += tau * ((span - d) / tau).round();
-                total += if h.forward { d } else { -d };
-            }
-            let Some(v) = self.target(h) else { continue };
-            let next = hes[(k + 1) % hes.len()];
-            let (din, dout) = (self.tangent(h, true), self.tangent(next, false));
-            let theta =
-                (din[0] * dout[1] - din[1] * dout[0]).atan2(din[0] * dout[0] + din[1] * dout[1]);
-            total += if theta.abs() <= std::f64::consts::FRAC_PI_2 {
-                theta
-            } else if self.arrangement.lies_below(kernel, v, h.twin(), next) {
-                theta.abs()
-            } else {
-                -theta.abs()
-            };
-        }
-        total
-    }
-
-    /// The number of connected pieces of each cell W_i: its outer boundary loops.
-    pub fn cell_pieces(&self, loops: &[Loop]) -> Vec<usize> {
-        let mut pieces = vec![0; self.quality.len()];
-        for l in loops {
-            if let (Label::Cell(i), true) = (l.label, l.outer) {
-                pieces[i] += 1;
-            }
-        }
-        pieces
     }
 }

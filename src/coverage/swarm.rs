@@ -2,6 +2,7 @@
 
 use super::camera::{AgentLimits, AgentState, CameraMode, Footprint};
 use super::density::{Density, Uniform};
+use super::frame::Frame;
 use super::quality::{PaperQuality, QualityFunction};
 use super::region::Region;
 use crate::kernel::Ellipse;
@@ -25,6 +26,15 @@ impl Agent {
     /// The guaranteed sensed region, eq. (9); `None` when empty.
     pub fn guaranteed_ellipse(&self) -> Option<Ellipse> {
         self.footprint().guaranteed_ellipse(self.limits.r)
+    }
+
+    /// The guaranteed sensed region in `frame`'s local coordinates: eqs. (2)–(9) evaluated from
+    /// the local ground position q − o, so the footprint centre q − o + w·z·(…) is computed
+    /// from local numbers.
+    pub fn guaranteed_ellipse_in(&self, frame: &Frame) -> Option<Ellipse> {
+        let [x, y] = frame.to_local([self.state.x, self.state.y]);
+        let state = AgentState { x, y, ..self.state };
+        Footprint::of(&state).guaranteed_ellipse(self.limits.r)
     }
 }
 
@@ -89,5 +99,19 @@ impl Swarm {
     /// The guaranteed ellipses, `None` where empty.
     pub fn guaranteed_ellipses(&self) -> Vec<Option<Ellipse>> {
         self.agents.iter().map(Agent::guaranteed_ellipse).collect()
+    }
+
+    /// The frame the partition is computed in, and Ω in it ([`Frame::for_region`]).
+    pub fn frame(&self) -> (Frame, Region) {
+        Frame::for_region(&self.region)
+    }
+
+    /// The guaranteed ellipses in `frame`'s local coordinates, `None` where empty: the curves
+    /// the partition is built from.
+    pub fn guaranteed_ellipses_in(&self, frame: &Frame) -> Vec<Option<Ellipse>> {
+        self.agents
+            .iter()
+            .map(|a| a.guaranteed_ellipse_in(frame))
+            .collect()
     }
 }

@@ -24,16 +24,20 @@ pub mod curve;
 mod exact;
 mod fe;
 mod intersect;
+mod orientation;
 mod param;
 mod polys;
 mod quartic;
+mod refine;
 mod ring;
 
 pub use curve::{Curve, CurveError, Ellipse, Segment};
 pub use intersect::{
     EllipseIntersection, EllipseRelation, IntersectionPoint, Sample, SegmentIntersection, Side,
 };
+pub use orientation::{Heading, HorizontalTangents};
 pub use param::{Param, angle_to_key, key_to_angle};
+pub use refine::RefinedParam;
 
 use param::ExactParam;
 use rug::Rational;

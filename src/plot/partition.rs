@@ -71,27 +71,28 @@ pub fn arc(e: &Ellipse, from: f64, to: f64, end: [f64; 2]) -> Vec<PathCmd> {
     }
 }
 
-/// The parameters and points where half-edge `h` starts and ends, in its direction: the
-/// arrangement's vertices, or the curve's own points for a closed curve that meets nothing.
+/// The parameters and points (in user coordinates) where half-edge `h` starts and ends, in its
+/// direction: the arrangement's vertices, or the curve's own points for a closed curve that
+/// meets nothing.
 fn ends(p: &Partition, h: HalfEdge) -> [(f64, [f64; 2]); 2] {
     let arr = &p.arrangement;
     let ed = &arr.edges[h.edge];
     let curve = arr.curves[ed.curve].curve;
     let at = |v: Option<usize>, t: f64| {
-        let point = match v {
-            Some(v) => arr.vertices[v].point,
+        let local = match v {
+            Some(v) => p.vertex_offset(v, [0.0, 0.0]),
             None => match curve {
                 Curve::Ellipse(e) => e.point(t),
                 Curve::Segment(s) => s.point(t),
             },
         };
-        (t, point)
+        (t, p.frame.to_user(local))
     };
     let (a, b) = (at(ed.from, ed.start), at(ed.to, ed.end));
     if h.forward { [a, b] } else { [b, a] }
 }
 
-/// One boundary loop as a closed subpath.
+/// One boundary loop as a closed subpath, in user coordinates.
 pub fn loop_path(p: &Partition, l: &Loop) -> Vec<PathCmd> {
     let mut cmds = Vec::new();
     for (k, &h) in l.half_edges.iter().enumerate() {
@@ -100,7 +101,10 @@ pub fn loop_path(p: &Partition, l: &Loop) -> Vec<PathCmd> {
             cmds.push(PathCmd::MoveTo(p0));
         }
         match p.arrangement.curves[p.arrangement.edges[h.edge].curve].curve {
-            Curve::Ellipse(e) => cmds.extend(arc(&e, t0, t1, p1)),
+            Curve::Ellipse(e) => {
+                let user = Ellipse::new(p.frame.to_user(e.center()), e.matrix()).unwrap_or(e);
+                cmds.extend(arc(&user, t0, t1, p1))
+            }
             Curve::Segment(_) => cmds.push(PathCmd::LineTo(p1)),
         }
     }

@@ -1,0 +1,99 @@
+//! The model's local frame: the partition is computed relative to Ω's first vertex, so that a
+//! scenario and its translate by any offset that leaves the inputs exact see the same numbers,
+//! footprint centres included (proofs/partition.md, "A local frame"). Densities keep seeing the
+//! user's coordinates, and every coordinate reported to a user is mapped back.
+
+use super::density::Density;
+use super::region::Region;
+
+/// An origin o: local coordinates are user coordinates minus o.
+///
+/// ```
+/// use ptzcov::coverage::{Frame, Region};
+/// let omega = Region::new(vec![[5e5, 4.2e6], [5e5 + 3.0, 4.2e6], [5e5, 4.2e6 + 2.0]]).unwrap();
+/// let (frame, local) = Frame::for_region(&omega);
+/// assert_eq!(frame.origin(), [5e5, 4.2e6]);
+/// assert_eq!(local.vertices(), &[[0.0, 0.0], [3.0, 0.0], [0.0, 2.0]]);
+/// assert_eq!(frame.to_user([1.0, 1.0]), [5e5 + 1.0, 4.2e6 + 1.0]);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Frame {
+    origin: [f64; 2],
+}
+
+/// Whether `a − b` is exact in `f64` (the rounding error of the difference, by TwoSum, is 0).
+pub(crate) fn difference_is_exact(a: f64, b: f64) -> bool {
+    let s = a - b;
+    let bb = s - a;
+    s.is_finite() && (a - (s - bb)) + (-b - bb) == 0.0
+}
+
+impl Frame {
+    /// The user's own frame (origin 0).
+    pub fn identity() -> Frame {
+        Frame::default()
+    }
+
+    /// The frame of Ω and Ω in it: in each coordinate the origin is the first vertex's, when
+    /// every vertex minus it is exact (Sterbenz: always, for vertices within a factor 2 of each
+    /// other), else 0. So the local Ω is exactly the translate of Ω, and a translate of Ω by an
+    /// offset that keeps its vertices exact has the same local Ω.
+    pub fn for_region(region: &Region) -> (Frame, Region) {
+        let v = region.vertices();
+        let origin: [f64; 2] = std::array::from_fn(|k| {
+            let o = v[0][k];
+            if v.iter().all(|p| difference_is_exact(p[k], o)) {
+                o
+            } else {
+                0.0
+            }
+        });
+        match region.translated(origin) {
+            Some(local) => (Frame { origin }, local),
+            None => (Frame::identity(), region.clone()),
+        }
+    }
+
+    /// The origin, in user coordinates.
+    pub fn origin(&self) -> [f64; 2] {
+        self.origin
+    }
+
+    /// A user point in local coordinates (rounded where `p − o` is not exact).
+    pub fn to_local(&self, p: [f64; 2]) -> [f64; 2] {
+        [p[0] - self.origin[0], p[1] - self.origin[1]]
+    }
+
+    /// A local point in user coordinates.
+    pub fn to_user(&self, p: [f64; 2]) -> [f64; 2] {
+        [p[0] + self.origin[0], p[1] + self.origin[1]]
+    }
+
+    /// `density` as a function of local points: it is evaluated at the user point.
+    pub fn density<'a>(&self, density: &'a dyn Density) -> FrameDensity<'a> {
+        FrameDensity {
+            frame: *self,
+            density,
+        }
+    }
+}
+
+/// A user density seen from a [`Frame`]: φ_local(p) = φ(p + o), and Φ_local(p) = Φ(p + o) is an
+/// x-antiderivative of it.
+#[derive(Clone, Copy)]
+pub struct FrameDensity<'a> {
+    frame: Frame,
+    density: &'a dyn Density,
+}
+
+impl Density for FrameDensity<'_> {
+    fn value(&self, q: [f64; 2]) -> f64 {
+        self.density.value(self.frame.to_user(q))
+    }
+    fn x_antiderivative(&self, q: [f64; 2]) -> f64 {
+        self.density.x_antiderivative(self.frame.to_user(q))
+    }
+    fn constant(&self) -> Option<f64> {
+        self.density.constant()
+    }
+}
