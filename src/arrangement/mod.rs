@@ -58,7 +58,7 @@ pub struct Edge {
     /// ([`Kernel::refine`]).
     pub cos_sin: [[f64; 2]; 2],
     /// Where the parameters of its start and end vertices are kept.
-    params: [Option<ParamRef>; 2],
+    params: [ParamRef; 2],
     /// Where [`Arrangement::inside`] keeps the ellipse curves strictly containing the sub-arc.
     pub(crate) inside: std::ops::Range<usize>,
     /// Where it lies relative to Ω.
@@ -79,14 +79,12 @@ impl Edge {
     }
 }
 
-/// Where a vertex's exact parameter on a curve is kept: which of the kernel's answers, which point
-/// of it, and which of its two curves.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-struct ParamRef {
-    list: u32,
-    index: u32,
-    first: bool,
-}
+/// Where a vertex's exact parameter on a curve is kept: twice the global number of the kernel's
+/// point, plus 1 for its parameter on the second curve; [`NO_PARAM`] for none.
+type ParamRef = u32;
+
+/// No parameter (a closed curve meeting nothing).
+const NO_PARAM: ParamRef = u32::MAX;
 
 /// Two curves meeting at a vertex, with their intersection multiplicity there.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -148,6 +146,8 @@ pub struct Arrangement {
     containment: Vec<usize>,
     /// The kernel's answers, each common point with its parameters on both curves.
     points: Vec<Vec<IntersectionPoint>>,
+    /// The global number of each answer's first point.
+    point_offsets: Vec<u32>,
 }
 
 /// Union–find with the smallest index as representative.
@@ -169,20 +169,6 @@ impl Dsu {
         let (lo, hi) = (ra.min(rb), ra.max(rb));
         self.0[hi] = lo;
     }
-}
-
-/// A sub-arc before it is stored.
-struct Span {
-    /// End vertices.
-    ends: [Option<usize>; 2],
-    /// Parameter range.
-    range: [f64; 2],
-    /// (cos, sin) at its ends.
-    cos_sin: [[f64; 2]; 2],
-    /// Where the end vertices' parameters are kept.
-    params: [Option<ParamRef>; 2],
-    /// A parameter strictly inside it.
-    sample: Sample,
 }
 
 /// A point of one curve met by another curve: the kernel's point `point`, seen from its first
@@ -253,12 +239,8 @@ impl Collector {
         if i.first { &p.on_first } else { &p.on_second }
     }
 
-    fn param_ref(i: &Incidence) -> ParamRef {
-        ParamRef {
-            list: i.list,
-            index: i.index,
-            first: i.first,
-        }
+    fn param_ref(&self, i: &Incidence) -> ParamRef {
+        2 * self.id(i) as u32 + (!i.first) as u32
     }
 
     fn multiplicity(&self, i: &Incidence) -> u8 {
@@ -269,10 +251,10 @@ impl Collector {
 /// Buffers reused from curve to curve while splitting.
 #[derive(Default)]
 struct Scratch {
-    spans: Vec<Span>,
     inside: Vec<usize>,
     vertices: Vec<usize>,
     refined: Vec<RefinedParam>,
+    params: Vec<ParamRef>,
 }
 
 /// `neighbors` as ranges into one list: the curves each curve was paired with.
@@ -492,6 +474,7 @@ impl Arrangement {
             containment: Vec::with_capacity(2 * positions.len() + n_ell),
             curve_of_input,
             points: Vec::new(),
+            point_offsets: Vec::new(),
         };
         let mut scratch = Scratch::default();
         for c in 0..arr.curves.len() {
@@ -523,7 +506,7 @@ impl Arrangement {
             }
         }
         arr.place(kernel, n_ell, edges_in);
-        arr.points = col.lists;
+        (arr.points, arr.point_offsets) = (col.lists, col.offsets);
         #[cfg(debug_assertions)]
         if let Err(e) = arr.check(&Kernel::new()) {
             // A fresh kernel, so the checks are not counted as the build's work.
@@ -536,9 +519,15 @@ impl Arrangement {
     /// (`None` for a closed curve that meets nothing).
     pub fn end_params(&self, e: usize) -> [Option<&Param>; 2] {
         self.edges[e].params.map(|r| {
-            r.map(|r| {
-                let p = &self.points[r.list as usize][r.index as usize];
-                if r.first { &p.on_first } else { &p.on_second }
+            (r != NO_PARAM).then(|| {
+                let id = r / 2;
+                let list = self.point_offsets.partition_point(|&o| o <= id) - 1;
+                let p = &self.points[list][(id - self.point_offsets[list]) as usize];
+                if r % 2 == 0 {
+                    &p.on_first
+                } else {
+                    &p.on_second
+                }
             })
         })
     }
@@ -562,79 +551,90 @@ impl Arrangement {
         n_ell: usize,
     ) {
         let curve = self.curves[c].curve;
+        let is_ellipse = matches!(curve, Curve::Ellipse(_));
         let param = |i: usize| col.param(&ps[i].inc);
-        let vs = &scratch.vertices;
         let k = ps.len();
-        let spans = &mut scratch.spans;
-        spans.clear();
-        if k == 0 {
-            let pi = std::f64::consts::PI;
-            spans.push(Span {
-                ends: [None, None],
-                range: [-pi, pi],
-                cos_sin: [[-1.0, 0.0]; 2],
-                params: [None, None],
-                sample: Sample::Key(0.0),
-            });
-        } else {
-            // End points to f64 precision on an ellipse, kept in the exact order (a refined
-            // value never passes its predecessor's).
-            let refined = &mut scratch.refined;
-            refined.clear();
-            for pos in ps {
-                let at = col.param(&pos.inc);
-                let r = match &curve {
-                    Curve::Ellipse(e) => {
-                        kernel.refine(e, &self.curves[pos.inc.other as usize].curve, at)
-                    }
-                    Curve::Segment(_) => RefinedParam {
-                        key: at.key(),
-                        angle: at.key(),
-                        cos_sin: [0.0; 2],
-                    },
-                };
-                let r = match refined.last() {
-                    Some(prev) if prev.key > r.key => *prev,
-                    _ => r,
-                };
-                refined.push(r);
-            }
-            let pref = |i: usize| Some(Collector::param_ref(&ps[i].inc));
-            for i in 0..k - 1 {
-                spans.push(Span {
-                    ends: [Some(vs[i]), Some(vs[i + 1])],
-                    range: [refined[i].angle, refined[i + 1].angle],
-                    cos_sin: [refined[i].cos_sin, refined[i + 1].cos_sin],
-                    params: [pref(i), pref(i + 1)],
-                    sample: kernel.sample_between(param(i), param(i + 1)),
-                });
-            }
-            if matches!(curve, Curve::Ellipse(_)) {
-                let tau = 2.0 * std::f64::consts::PI;
-                spans.push(Span {
-                    ends: [Some(vs[k - 1]), Some(vs[0])],
-                    range: [refined[k - 1].angle, refined[0].angle + tau],
-                    cos_sin: [refined[k - 1].cos_sin, refined[0].cos_sin],
-                    params: [pref(k - 1), pref(0)],
-                    sample: kernel.sample_wrapping(param(0), param(k - 1)),
-                });
-            }
+        // End points to f64 precision on an ellipse, kept in the exact order (a refined value
+        // never passes its predecessor's).
+        let refined = &mut scratch.refined;
+        refined.clear();
+        scratch.params.clear();
+        scratch
+            .params
+            .extend(ps.iter().map(|p| col.param_ref(&p.inc)));
+        for pos in ps {
+            let at = col.param(&pos.inc);
+            let r = match &curve {
+                Curve::Ellipse(e) => {
+                    kernel.refine(e, &self.curves[pos.inc.other as usize].curve, at)
+                }
+                Curve::Segment(_) => RefinedParam {
+                    key: at.key(),
+                    angle: at.key(),
+                    cos_sin: [0.0; 2],
+                },
+            };
+            let r = match refined.last() {
+                Some(prev) if prev.key > r.key => *prev,
+                _ => r,
+            };
+            refined.push(r);
         }
+        let (vs, refined, prefs) = (&scratch.vertices, &scratch.refined, &scratch.params);
+        // Sub-arc `idx` runs from position idx to the next; an ellipse's last one wraps round
+        // through φ = π to its first position.
+        let sample = |idx: usize| match (k, (idx + 1) % k.max(1)) {
+            (0, _) => Sample::Key(0.0),
+            (_, 0) => kernel.sample_wrapping(param(0), param(k - 1)),
+            (_, j) => kernel.sample_between(param(idx), param(j)),
+        };
+        let sub_arc = |idx: usize, sample: Sample, inside: std::ops::Range<usize>| {
+            let pi = std::f64::consts::PI;
+            let (range, cos_sin, ends, params) = if k == 0 {
+                ([-pi, pi], [[-1.0, 0.0]; 2], [None, None], [NO_PARAM; 2])
+            } else {
+                let (i, j) = (idx, (idx + 1) % k);
+                let turn = if j == 0 { 2.0 * pi } else { 0.0 };
+                (
+                    [refined[i].angle, refined[j].angle + turn],
+                    [refined[i].cos_sin, refined[j].cos_sin],
+                    [Some(vs[i]), Some(vs[j])],
+                    [prefs[i], prefs[j]],
+                )
+            };
+            Edge {
+                curve: c,
+                from: ends[0],
+                to: ends[1],
+                start: range[0],
+                end: range[1],
+                cos_sin,
+                params,
+                inside,
+                placement: Placement::Inside,
+                sample,
+            }
+        };
+        let n_sub = match (k, is_ellipse) {
+            (0, _) => 1,
+            (_, true) => k,
+            (_, false) => k - 1,
+        };
         // Containment: direct side tests on the first sub-arc, then a curve met with odd
         // multiplicity toggles in or out.
         let inside = &mut scratch.inside;
         inside.clear();
-        if let Some(first) = spans.first() {
-            let at = kernel.sample_point(&curve, &first.sample);
+        let mut first = (n_sub > 0).then(|| sample(0));
+        if let Some(s) = &first {
+            let at = kernel.sample_point(&curve, s);
             inside.extend(neighbors.iter().copied().filter(|&x| {
                 x < n_ell && kernel.side_at(&at, &self.curves[x].curve) == Side::Inside
             }));
         }
         inside.sort_unstable();
         inside.dedup();
-        self.curves[c].edges.reserve_exact(spans.len());
-        for (idx, span) in spans.drain(..).enumerate() {
-            let [from, to] = span.ends;
+        self.curves[c].edges.reserve_exact(n_sub);
+        for idx in 0..n_sub {
             if idx > 0 {
                 for &(other, m) in &meets[ps[idx].meets.clone()] {
                     if other < n_ell && m % 2 == 1 {
@@ -650,19 +650,10 @@ impl Arrangement {
             let e = self.edges.len();
             let range = self.containment.len()..self.containment.len() + inside.len();
             self.containment.extend_from_slice(inside);
-            self.edges.push(Edge {
-                curve: c,
-                from,
-                to,
-                start: span.range[0],
-                end: span.range[1],
-                cos_sin: span.cos_sin,
-                params: span.params,
-                inside: range,
-                placement: Placement::Inside,
-                sample: span.sample,
-            });
+            let s = first.take().unwrap_or_else(|| sample(idx));
+            self.edges.push(sub_arc(idx, s, range));
             self.curves[c].edges.push(e);
+            let (from, to) = (self.edges[e].from, self.edges[e].to);
             if let Some(v) = from {
                 Self::passage(&mut self.vertices[v], c).leaving = Some(e);
             }

@@ -46,14 +46,39 @@ impl ArcSpan {
 /// assert!((ellipse_arc_area(&e, &full, e.center()) - 2.0 * std::f64::consts::PI).abs() < 1e-15);
 /// ```
 pub fn ellipse_arc_area(e: &Ellipse, arc: &ArcSpan, about: [f64; 2]) -> f64 {
-    let (c, m) = (e.center(), e.matrix());
-    let c = [c[0] - about[0], c[1] - about[1]];
-    let (du, dv) = (
-        arc.end_cs[0] - arc.start_cs[0],
-        arc.end_cs[1] - arc.start_cs[1],
-    );
-    let w = [m[0][0] * du + m[0][1] * dv, m[1][0] * du + m[1][1] * dv];
-    0.5 * (c[0] * w[1] - c[1] * w[0] + e.det() * (arc.end - arc.start))
+    ArcGreen::of(e, arc).about(about)
+}
+
+/// The terms of an elliptic arc's ½∫((x − o) × dx) that do not depend on o: the centre c, the
+/// chord M(u(φ₂) − u(φ₁)) and det M·(φ₂ − φ₁), so the integral about several points costs one
+/// cross product each.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArcGreen {
+    center: [f64; 2],
+    chord: [f64; 2],
+    sweep: f64,
+}
+
+impl ArcGreen {
+    /// The terms of the arc `arc` of `e`.
+    pub fn of(e: &Ellipse, arc: &ArcSpan) -> Self {
+        let m = e.matrix();
+        let (du, dv) = (
+            arc.end_cs[0] - arc.start_cs[0],
+            arc.end_cs[1] - arc.start_cs[1],
+        );
+        ArcGreen {
+            center: e.center(),
+            chord: [m[0][0] * du + m[0][1] * dv, m[1][0] * du + m[1][1] * dv],
+            sweep: e.det() * (arc.end - arc.start),
+        }
+    }
+
+    /// ½[(c − o) × chord + det M·(φ₂ − φ₁)] for o = `about`.
+    pub fn about(&self, about: [f64; 2]) -> f64 {
+        let c = [self.center[0] - about[0], self.center[1] - about[1]];
+        0.5 * (c[0] * self.chord[1] - c[1] * self.chord[0] + self.sweep)
+    }
 }
 
 /// ½(p × q) for the segment from `p` to `q`, both relative to the point the area is taken

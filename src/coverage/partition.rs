@@ -6,7 +6,9 @@
 
 use super::density::Density;
 use super::frame::Frame;
-use super::integrals::{ellipse_arc_area, ellipse_arc_density, segment_area, segment_density};
+use super::integrals::{
+    ArcGreen, ellipse_arc_area, ellipse_arc_density, segment_area, segment_density,
+};
 use super::region::Region;
 use super::swarm::Swarm;
 use crate::arrangement::{Arrangement, Passage, Placement};
@@ -70,6 +72,35 @@ pub struct Partition {
     anchor: [f64; 2],
 }
 
+/// Every label's reference point ([`Partition::reference`]), looked up once.
+struct References {
+    cells: Vec<[f64; 2]>,
+    commons: Vec<[f64; 2]>,
+    neutral: [f64; 2],
+}
+
+impl References {
+    fn new(p: &Partition) -> Self {
+        References {
+            cells: (0..p.quality.len())
+                .map(|i| p.reference(Label::Cell(i)))
+                .collect(),
+            commons: (0..p.common.len())
+                .map(|k| p.reference(Label::Common(k)))
+                .collect(),
+            neutral: p.reference(Label::Neutral),
+        }
+    }
+
+    fn of(&self, label: Label) -> [f64; 2] {
+        match label {
+            Label::Cell(i) => self.cells[i],
+            Label::Common(k) => self.commons[k],
+            Label::Neutral | Label::Outside => self.neutral,
+        }
+    }
+}
+
 /// Labels the sides of sub-arcs from the agents covering them (eqs. 14–16).
 struct Labeller<'a> {
     arr: &'a Arrangement,
@@ -78,29 +109,27 @@ struct Labeller<'a> {
 }
 
 impl Labeller<'_> {
-    fn label(&mut self, curves: impl Iterator<Item = usize>) -> Label {
-        let mut best = f64::NEG_INFINITY;
-        // Ties are rare: keep up to four agents inline.
-        let mut tied: smallvec::SmallVec<[usize; 4]> = smallvec::SmallVec::new();
-        for c in curves {
-            for &i in &self.arr.curves[c].owners {
-                let f = self.quality[i];
-                if f > best {
-                    best = f;
-                    tied.clear();
-                }
-                if f == best {
-                    tied.push(i);
-                }
+    fn label(&mut self, curves: impl Iterator<Item = usize> + Clone) -> Label {
+        let owners = curves.flat_map(|c| self.arr.curves[c].owners.iter().copied());
+        // One pass for the best quality and how many agents attain it; the tied agents are
+        // collected only for a common region (rare).
+        let (mut best, mut count, mut first) = (f64::NEG_INFINITY, 0usize, 0usize);
+        for i in owners.clone() {
+            let f = self.quality[i];
+            if f > best || (count == 0 && f == best) {
+                (best, count, first) = (f, 1, i);
+            } else if f == best {
+                count += 1;
             }
         }
-        match tied.len() {
+        match count {
             0 => Label::Neutral,
-            1 => Label::Cell(tied[0]),
+            1 => Label::Cell(first),
             _ => {
+                let mut tied: Vec<usize> = owners.filter(|&i| self.quality[i] == best).collect();
                 tied.sort_unstable();
                 let n = self.common.len();
-                Label::Common(*self.common.entry(tied.to_vec()).or_insert(n))
+                Label::Common(*self.common.entry(tied).or_insert(n))
             }
         }
     }
@@ -233,11 +262,17 @@ impl Partition {
             anchor: region.vertices()[0],
         };
         p.common_area = vec![0.0; p.common.len()];
+        let refs = References::new(&p);
         let area = p.integrate(&mut |e, sides| {
-            sides.map(|label| match label {
-                Label::Outside => 0.0,
-                _ => p.edge_area(e, p.reference(label)),
-            })
+            let ed = &p.arrangement.edges[e];
+            match &p.arrangement.curves[ed.curve].curve {
+                Curve::Ellipse(el) => {
+                    let green = ArcGreen::of(el, &ed.span());
+                    sides.map(|label| green.about(refs.of(label)))
+                }
+                // The right side of a piece of ∂Ω is outside.
+                Curve::Segment(_) => [p.edge_area(e, refs.of(sides[0])), 0.0],
+            }
         });
         (p.cell_area, p.common_area, p.neutral_area) = area;
         match density.constant() {
@@ -318,7 +353,7 @@ impl Partition {
     /// when o is near it; `None` for an edge of Ω.
     pub fn passage_offset(&self, v: usize, pass: &Passage, about: [f64; 2]) -> Option<[f64; 2]> {
         let arr = &self.arrangement;
-        let Curve::Ellipse(el) = arr.curves[pass.curve].curve else {
+        let Curve::Ellipse(el) = &arr.curves[pass.curve].curve else {
             return None;
         };
         let cs = match (pass.leaving, pass.arriving) {

@@ -78,19 +78,22 @@ fn cross_compensated(d: [(f64, f64); 2], e: [(f64, f64); 2]) -> f64 {
 
 /// The other curve's implicit form along the ellipse, F(κ) and dF/dκ.
 enum Form {
-    /// G_B = |N(p − c_B)|² − D² along p = c_A + M_A·u, with g = c_A − c_B and K = N·M_A.
+    /// G_B = |N(p − c_B)|² − D² along p = c_A + M_A·u, with g = c_A − c_B and N = adj M_B.
     Ellipse {
         g: [f64; 2],
+        m: [[f64; 2]; 2],
         n: [[f64; 2]; 2],
-        k: [[f64; 2]; 2],
         d2: f64,
     },
     /// L = F × (p − P) along p = c_A + M_A·u, with k0 = F × (c_A − P) and r = Fᵀ J M_A.
     Line { k0: f64, r: [f64; 2] },
 }
 
-fn mat_mul(a: &[[f64; 2]; 2], b: &[[f64; 2]; 2]) -> [[f64; 2]; 2] {
-    std::array::from_fn(|i| std::array::from_fn(|j| a[i][0] * b[0][j] + a[i][1] * b[1][j]))
+fn mat_vec(m: &[[f64; 2]; 2], v: [f64; 2]) -> [f64; 2] {
+    [
+        m[0][0] * v[0] + m[0][1] * v[1],
+        m[1][0] * v[0] + m[1][1] * v[1],
+    ]
 }
 
 impl Form {
@@ -99,11 +102,10 @@ impl Form {
         match other {
             Curve::Ellipse(b) => {
                 let (cb, mb) = (b.center(), b.matrix());
-                let n = [[mb[1][1], -mb[0][1]], [-mb[1][0], mb[0][0]]];
                 Form::Ellipse {
                     g: [c[0] - cb[0], c[1] - cb[1]],
-                    n,
-                    k: mat_mul(&n, &m),
+                    m,
+                    n: [[mb[1][1], -mb[0][1]], [-mb[1][0], mb[0][0]]],
                     d2: b.det() * b.det(),
                 }
             }
@@ -128,19 +130,10 @@ impl Form {
     fn eval(&self, key: f64) -> (f64, f64) {
         let (u, du) = unit_point(key);
         match self {
-            Form::Ellipse { g, n, k, d2 } => {
-                let ng = [
-                    n[0][0] * g[0] + n[0][1] * g[1],
-                    n[1][0] * g[0] + n[1][1] * g[1],
-                ];
-                let y = [
-                    ng[0] + k[0][0] * u[0] + k[0][1] * u[1],
-                    ng[1] + k[1][0] * u[0] + k[1][1] * u[1],
-                ];
-                let dy = [
-                    k[0][0] * du[0] + k[0][1] * du[1],
-                    k[1][0] * du[0] + k[1][1] * du[1],
-                ];
+            Form::Ellipse { g, m, n, d2 } => {
+                let mu = mat_vec(m, u);
+                let y = mat_vec(n, [g[0] + mu[0], g[1] + mu[1]]);
+                let dy = mat_vec(n, mat_vec(m, du));
                 (
                     y[0] * y[0] + y[1] * y[1] - d2,
                     2.0 * (y[0] * dy[0] + y[1] * dy[1]),
