@@ -6,11 +6,12 @@ use geo_booleanop::boolean::BooleanOp;
 use geo_types_06 as g6;
 use proptest::prelude::*;
 use ptzcov::coverage::baseline::polygon_partition;
-use ptzcov::coverage::{Label, Partition, Region, Swarm, Uniform};
+use ptzcov::coverage::{Label, Partition, Region, Swarm, Uniform, gradient};
 use ptzcov::kernel::{Ellipse, Kernel};
 
 mod common;
-use common::random_swarm;
+use common::ellipse_clip::ellipse_polygon_area_f64;
+use common::{Rng, near_tangent_swarm, random_swarm};
 use std::f64::consts::PI;
 
 fn square(side: f64) -> Region {
@@ -29,7 +30,9 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
     (a - b).abs() <= tol * (1.0 + a.abs().max(b.abs()))
 }
 
-/// Σ|W_i| + Σ|W_c^l| + |O| = |Ω|, loops consistently oriented and summing to the label areas.
+/// The library's invariants (`Partition::check`: the arrangement's incidences and Euler's
+/// formula, labels around every vertex, areas adding up, loops closed, with turning number ±1
+/// agreeing with their orientation and area), and the area identity to 10⁻¹² relative.
 fn assert_consistent(p: &Partition) {
     let total = p.covered_area() + p.neutral_area;
     assert!(
@@ -37,38 +40,11 @@ fn assert_consistent(p: &Partition) {
         "area identity: {total} vs {}",
         p.region_area
     );
-    let k = Kernel::new();
-    let loops = p.loops(&k);
-    let mut per_label = std::collections::BTreeMap::new();
-    for l in &loops {
-        assert_eq!(
-            l.outer,
-            l.area > 0.0,
-            "loop orientation vs its area {}",
-            l.area
-        );
-        *per_label.entry(l.label).or_insert(0.0) += l.area;
-        // Closed: each half-edge ends where the next begins.
-        for w in 0..l.half_edges.len() {
-            let (h, n) = (l.half_edges[w], l.half_edges[(w + 1) % l.half_edges.len()]);
-            let e = &p.arrangement.edges[h.edge];
-            let end = if h.forward { e.to } else { e.from };
-            let f = &p.arrangement.edges[n.edge];
-            let start = if n.forward { f.from } else { f.to };
-            assert_eq!(end, start, "loop not closed");
-        }
+    if let Err(e) = p.check(&Kernel::new()) {
+        panic!("{e}");
     }
-    for (label, area) in per_label {
-        let expect = match label {
-            Label::Cell(i) => p.cell_area[i],
-            Label::Common(c) => p.common_area[c],
-            Label::Neutral => p.neutral_area,
-            Label::Outside => unreachable!(),
-        };
-        assert!(
-            close(area, expect, 1e-12),
-            "{label:?}: loops {area} vs {expect}"
-        );
+    if let Err(e) = p.check(&Kernel::exact_only()) {
+        panic!("exact kernel: {e}");
     }
 }
 
@@ -443,4 +419,259 @@ fn series_erf(x: f64) -> f64 {
         }
     }
     2.0 / PI.sqrt() * sum
+}
+
+#[test]
+fn a_neutral_lake_inside_a_ring_is_an_outer_loop() {
+    // Eight circles on a ring, each overlapping its neighbours, enclose a neutral lake: its
+    // boundary and the ring's outer boundary are both made of arcs traversed clockwise, one an
+    // outer loop (the lake), the other a hole (in the neutral region around the ring).
+    let ring: Vec<Option<Ellipse>> = (0..8)
+        .map(|k| {
+            let a = k as f64 * PI / 4.0;
+            circle([4.0 + 2.0 * a.cos(), 4.0 + 2.0 * a.sin()], 0.9)
+        })
+        .collect();
+    let quality: Vec<f64> = (0..8).map(|k| 0.3 + 0.05 * k as f64).collect();
+    let p = part(&square(8.0), &ring, &quality);
+    for kernel in [Kernel::new(), Kernel::exact_only()] {
+        let loops = p.loops(&kernel);
+        let neutral: Vec<&ptzcov::coverage::Loop> =
+            loops.iter().filter(|l| l.label == Label::Neutral).collect();
+        assert_eq!(neutral.len(), 3, "∂Ω, the ring's outside, the lake");
+        assert_eq!(neutral.iter().filter(|l| l.outer).count(), 2);
+        let lake = neutral
+            .iter()
+            .find(|l| l.outer && l.half_edges.iter().all(|h| !h.forward))
+            .expect("the lake: an outer loop of clockwise arcs");
+        // Between the disks of radius 2 − 0.9 and of the neighbours' crossings (≈ 1.42).
+        assert!(
+            lake.area > PI * 1.1 * 1.1 && lake.area < PI * 1.42 * 1.42,
+            "{}",
+            lake.area
+        );
+    }
+    assert_consistent(&p);
+}
+
+#[test]
+fn vertices_at_horizontal_tangents_orient_exactly() {
+    // The unit circles about (0, 0) and (1, 1) meet at (1, 0), the first one's rightmost point
+    // and the second's lowest (tangent along +x), and at (0, 1), the first one's top (tangent
+    // along −x): the loops' turning numbers pass exactly through the horizontal-tangent points.
+    let omega = Region::new(vec![[-3.0, -3.0], [4.0, -3.0], [4.0, 4.0], [-3.0, 4.0]]).unwrap();
+    let (a, b) = (circle([0.0, 0.0], 1.0), circle([1.0, 1.0], 1.0));
+    for q in [[0.4, 0.6], [0.6, 0.4], [0.5, 0.5]] {
+        let p = part(&omega, &[a, b], &q);
+        assert_consistent(&p);
+        // A third, better circle inside the lens-free part of b punches a hole touching nothing.
+        let c = circle([1.5, 1.5], 0.25);
+        let r = part(&omega, &[a, b, c], &[q[0], q[1], 0.9]);
+        assert_consistent(&r);
+        let loops = r.loops(&Kernel::exact_only());
+        assert!(loops.iter().any(|l| l.label == Label::Cell(1) && !l.outer));
+    }
+}
+
+/// A point on the grid of multiples of 2⁻²⁰: translating it by an offset on the same grid of
+/// magnitude below 2²⁴ is exact.
+fn snap(x: f64) -> f64 {
+    (x * 1048576.0).round() / 1048576.0
+}
+
+/// Random configurations with the degenerate cases the generators allow: near-tangent pairs,
+/// an exact duplicate (identical footprints), a tie (equal quality elsewhere), a nested region.
+fn degenerate_swarm(seed: u64, n: usize, kind: u64) -> Swarm {
+    let mut s = match kind % 5 {
+        0 => near_tangent_swarm(seed, [1e-9, 0.0, -1e-9][(seed % 3) as usize], n),
+        _ => random_swarm(seed, n + 2),
+    };
+    let a0 = s.agents[0];
+    match kind % 5 {
+        1 => s.agents[1] = a0,
+        2 => {
+            s.agents[1].state = ptzcov::coverage::AgentState {
+                x: s.agents[1].state.x,
+                y: s.agents[1].state.y,
+                ..a0.state
+            };
+            s.agents[1].limits = a0.limits;
+        }
+        3 => {
+            s.agents[1].state = a0.state;
+            s.agents[1].state.z = 0.6 * a0.state.z;
+            s.agents[1].limits = a0.limits;
+        }
+        _ => {}
+    }
+    s
+}
+
+/// `s` with Ω and the ground positions on the 2⁻²⁰ grid, translated by `by`.
+fn snapped_translate(s: &Swarm, by: [f64; 2]) -> Swarm {
+    let mut t = s.clone();
+    let vs = s
+        .region
+        .vertices()
+        .iter()
+        .map(|v| [snap(v[0]) + by[0], snap(v[1]) + by[1]])
+        .collect();
+    t.region = Region::new(vs).unwrap();
+    for a in t.agents.iter_mut() {
+        a.state.x = snap(a.state.x) + by[0];
+        a.state.y = snap(a.state.y) + by[1];
+    }
+    t
+}
+
+/// H, every area, piece count and gradient component of `a` and `b`, to 10⁻¹² relative
+/// (areas relative to |Ω|, gradients to the largest component); `Err` names the first miss.
+fn same_partition(a: &Swarm, b: &Swarm) -> Result<(), String> {
+    let k = Kernel::new();
+    let (p, q) = (Partition::new(a, &k), Partition::new(b, &k));
+    let near = |x: f64, y: f64, scale: f64| (x - y).abs() <= 1e-12 * scale.max(f64::MIN_POSITIVE);
+    let omega = p.region_area;
+    let fails = [
+        ("H", near(p.objective(), q.objective(), p.objective())),
+        ("|Ω|", near(p.region_area, q.region_area, omega)),
+        ("|O|", near(p.neutral_area, q.neutral_area, omega)),
+        ("commons", p.common.len() == q.common.len()),
+    ];
+    if let Some((what, _)) = fails.iter().find(|f| !f.1) {
+        return Err(format!("{what} differs"));
+    }
+    for (x, y) in p
+        .cell_area
+        .iter()
+        .zip(&q.cell_area)
+        .chain(p.common_area.iter().zip(&q.common_area))
+    {
+        if !near(*x, *y, omega) {
+            return Err(format!("area {x} vs {y}"));
+        }
+    }
+    if p.cell_pieces(&p.loops(&k)) != q.cell_pieces(&q.loops(&k)) {
+        return Err("piece counts differ".into());
+    }
+    let (ga, gb) = (gradient(&p, a), gradient(&q, b));
+    let all = |g: &[ptzcov::coverage::AgentGradient]| -> Vec<f64> {
+        g.iter()
+            .flat_map(|x| x.value.into_iter().chain(x.right).chain(x.left))
+            .collect()
+    };
+    let (va, vb) = (all(&ga), all(&gb));
+    let gmax = va.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    for (x, y) in va.iter().zip(&vb) {
+        if !near(*x, *y, gmax) {
+            return Err(format!("gradient {x} vs {y} (largest {gmax})"));
+        }
+    }
+    Ok(())
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 120, ..ProptestConfig::default() })]
+
+    /// Translating a scenario by an offset that keeps its inputs exact (both on the 2⁻²⁰ grid,
+    /// offsets up to 10⁷) changes nothing: the partition is computed in Ω's local frame, where
+    /// both see the same numbers.
+    #[test]
+    fn translation_by_exact_offsets_changes_nothing(
+        seed in 0u64..1_000_000, n in 1usize..7, kind in 0u64..5,
+        tx in -1e7f64..1e7, ty in -1e7f64..1e7,
+    ) {
+        let s = degenerate_swarm(seed, n, kind);
+        let base = snapped_translate(&s, [0.0, 0.0]);
+        let moved = snapped_translate(&s, [snap(tx), snap(ty)]);
+        prop_assert_eq!(same_partition(&base, &moved), Ok(()));
+    }
+
+    /// Translating by an arbitrary offset rounds the inputs, by δ ≤ ½ ulp each: areas may then
+    /// change by what moving every curve by 4δ (two roundings, then the local difference) can
+    /// change, at most the sum of their perimeters times 8δ; H by the best quality times that.
+    #[test]
+    fn translation_by_rounding_offsets_changes_areas_within_the_rounding(
+        seed in 0u64..1_000_000, n in 1usize..7, kind in 0u64..5,
+        tx in -1e7f64..1e7, ty in -1e7f64..1e7,
+    ) {
+        let s = degenerate_swarm(seed, n, kind);
+        let mut t = s.clone();
+        let by = [tx, ty];
+        let mut delta = 0.0f64;
+        let mut shift = |v: f64, k: usize| {
+            let w = v + by[k];
+            delta = delta.max(((w - by[k]) - v).abs()).max(f64::EPSILON * w.abs());
+            w
+        };
+        let vs = s.region.vertices().iter().map(|v| [shift(v[0], 0), shift(v[1], 1)]).collect();
+        t.region = Region::new(vs).unwrap();
+        for a in t.agents.iter_mut() {
+            a.state.x = shift(a.state.x, 0);
+            a.state.y = shift(a.state.y, 1);
+        }
+        let k = Kernel::new();
+        let (p, q) = (Partition::new(&s, &k), Partition::new(&t, &k));
+        let perimeters: f64 = s.guaranteed_ellipses().iter().flatten()
+            .map(|e| 2.0 * PI * e.matrix().iter().flatten().map(|v| v.abs()).sum::<f64>())
+            .sum::<f64>()
+            + s.region.edges().iter().map(|e| (e.end()[0] - e.start()[0]).hypot(e.end()[1] - e.start()[1])).sum::<f64>();
+        let bound = 8.0 * delta * perimeters + 1e-12 * p.region_area;
+        for (x, y) in p.cell_area.iter().zip(&q.cell_area) {
+            prop_assert!((x - y).abs() <= bound, "{} vs {} (bound {})", x, y, bound);
+        }
+        prop_assert!((p.neutral_area - q.neutral_area).abs() <= bound);
+        let fmax = p.quality.iter().fold(0.0f64, |m, f| m.max(*f));
+        prop_assert!((p.objective() - q.objective()).abs() <= 2.0 * fmax * bound);
+    }
+
+}
+
+proptest! {
+    // Few cases: with the agents spread over up to 3·10⁶ the candidate grid has 4096² cells,
+    // which costs about a second per build in debug.
+    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
+
+    /// Ω and the ground positions scaled by up to 10⁶ (cameras unchanged, so the agents spread
+    /// apart), some agents exactly on a vertex or an edge of Ω: no area is negative beyond
+    /// rounding, and every agent whose region meets no other's has exactly |E ∩ Ω|, from the
+    /// independent oracle, to 10⁻¹¹ of its ellipse's area.
+    #[test]
+    fn scaling_up_to_1e6_gives_exact_non_negative_areas(
+        seed in 0u64..1_000_000, n in 1usize..7, log_scale in 0.0f64..6.0,
+    ) {
+        let scale = 10f64.powf(log_scale);
+        let mut s = random_swarm(seed, n);
+        let vs: Vec<[f64; 2]> = s.region.vertices().iter().map(|v| [v[0] * scale, v[1] * scale]).collect();
+        s.region = Region::new(vs.clone()).unwrap();
+        let mut rng = Rng::new(seed ^ 0x5ca1e);
+        for a in s.agents.iter_mut() {
+            let k = (rng.next_f64() * vs.len() as f64) as usize % vs.len();
+            let (p, q) = (vs[k], vs[(k + 1) % vs.len()]);
+            [a.state.x, a.state.y] = match (rng.next_f64() * 3.0) as u32 {
+                0 => p,
+                1 => [p[0] + 0.5 * (q[0] - p[0]), p[1] + 0.5 * (q[1] - p[1])],
+                _ => [a.state.x * scale, a.state.y * scale],
+            };
+        }
+        let kernel = Kernel::new();
+        let part = Partition::new(&s, &kernel);
+        let (frame, omega) = s.frame();
+        let es = s.guaranteed_ellipses_in(&frame);
+        let boxes: Vec<Option<[f64; 4]>> = es.iter().map(|e| e.map(|e| e.bbox())).collect();
+        let meets = |a: &[f64; 4], b: &[f64; 4]| a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3];
+        for (i, e) in es.iter().enumerate() {
+            let Some(e) = e else { continue };
+            let full = PI * e.det();
+            prop_assert!(part.cell_area[i] >= -1e-13 * full, "agent {}: {}", i, part.cell_area[i]);
+            let alone = (0..es.len()).all(|j| j == i || boxes[j].is_none_or(|b| !meets(&b, &e.bbox())));
+            if alone {
+                let exact = ellipse_polygon_area_f64(e.center(), e.matrix(), omega.vertices());
+                prop_assert!(
+                    (part.cell_area[i] - exact).abs() <= 1e-11 * full,
+                    "agent {} at scale {}: {} vs exact {}", i, scale, part.cell_area[i], exact
+                );
+            }
+        }
+        prop_assert!(part.neutral_area >= -1e-12 * part.region_area);
+    }
 }

@@ -60,7 +60,7 @@ pub struct Partition {
     pub common_area: Vec<f64>,
     /// |O|.
     pub neutral_area: f64,
-    /// |Ω| by the shoelace formula.
+    /// |Ω| by the shoelace formula (about Ω's first vertex).
     pub region_area: f64,
     /// ∫_{W_i} φ per agent (equal to `cell_area` for φ = 1).
     pub cell_mass: Vec<f64>,
@@ -70,6 +70,16 @@ pub struct Partition {
     pub counters: Counters,
     /// Ω's first vertex (local): the point the neutral region's area is taken about.
     anchor: [f64; 2],
+}
+
+/// |Ω| by the shoelace formula about its first vertex, so that nothing cancels when Ω lies far
+/// from the origin (the differences of nearby vertices are exact).
+fn shoelace_about_first_vertex(region: &Region) -> f64 {
+    let v = region.vertices();
+    let rel = |p: [f64; 2]| [p[0] - v[0][0], p[1] - v[0][1]];
+    (1..v.len() - 1)
+        .map(|k| segment_area(rel(v[k]), rel(v[k + 1])))
+        .sum()
 }
 
 /// Every label's reference point ([`Partition::reference`]), looked up once.
@@ -255,7 +265,7 @@ impl Partition {
             cell_area: vec![0.0; n],
             common_area: Vec::new(),
             neutral_area: 0.0,
-            region_area: region.area(),
+            region_area: shoelace_about_first_vertex(region),
             cell_mass: Vec::new(),
             common_mass: Vec::new(),
             counters: Counters::default(),

@@ -91,3 +91,4 @@ pub fn near_tangent_swarm(seed: u64, gap: f64, extra: usize) -> Swarm {
     agents.extend((0..extra).map(|_| random_agent(&mut rng, &region)));
     Swarm::new(region, agents, CameraMode::Ptz)
 }
+pub mod ellipse_clip;
