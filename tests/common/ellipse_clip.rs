@@ -31,8 +31,8 @@ fn disk_triangle(a: &[Rational; 2], b: &[Rational; 2]) -> f64 {
     // The foot of the perpendicular from 0: f = a + t·d with t = −(a·d)/|d|².
     let t = -dot(a, &d) / aa.clone();
     let f = [
-        Rational::from(&a[0] + Rational::from(&d[0] * &t)),
-        Rational::from(&a[1] + Rational::from(&d[1] * &t)),
+        &a[0] + Rational::from(&d[0] * &t),
+        &a[1] + Rational::from(&d[1] * &t),
     ];
     let inside = Rational::from(1) - dot(&f, &f);
     if inside <= 0 {

@@ -56,7 +56,7 @@ fn assert_exact_cell(name: &str) -> f64 {
     let local = frame.to_local([agent.state.x, agent.state.y]);
     let ideal = [q(local[0]) + q(offset[0]), q(local[1]) + q(offset[1])];
     let shift = [0, 1]
-        .map(|i| Rational::from(&ideal[i] - q(c[i])).to_f64().abs())
+        .map(|i| (&ideal[i] - q(c[i])).to_f64().abs())
         .iter()
         .sum::<f64>();
     let sigma = m.iter().flatten().map(|v| v.abs()).sum::<f64>();
