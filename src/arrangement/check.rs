@@ -79,7 +79,7 @@ impl Arrangement {
                 });
                 ensure!(listed, "vertex {v} does not list sub-arc {e} ending there");
                 ensure!(
-                    self.end_params(e)[end].is_some(),
+                    ed.params[end] != super::NO_PARAM,
                     "sub-arc {e} has no parameter at vertex {v}"
                 );
             }

@@ -298,6 +298,22 @@ impl Arrangement {
         ellipses: &[(Ellipse, usize)],
         region: Option<&[Segment]>,
     ) -> Arrangement {
+        let arr = Arrangement::build_unchecked(kernel, ellipses, region);
+        #[cfg(debug_assertions)]
+        if let Err(e) = arr.check(&Kernel::new()) {
+            // A fresh kernel, so the checks are not counted as the build's work.
+            panic!("arrangement invariant violated: {e}");
+        }
+        arr
+    }
+
+    /// [`Arrangement::build`] without the invariant check of debug builds (the partition checks
+    /// the arrangement with its own invariants).
+    pub(crate) fn build_unchecked(
+        kernel: &Kernel,
+        ellipses: &[(Ellipse, usize)],
+        region: Option<&[Segment]>,
+    ) -> Arrangement {
         let n = ellipses.len();
         let boxes: Vec<_> = ellipses.iter().map(|(e, _)| e.bbox()).collect();
         let mut identical = Dsu::new(n);
@@ -507,11 +523,6 @@ impl Arrangement {
         }
         arr.place(kernel, n_ell, edges_in);
         (arr.points, arr.point_offsets) = (col.lists, col.offsets);
-        #[cfg(debug_assertions)]
-        if let Err(e) = arr.check(&Kernel::new()) {
-            // A fresh kernel, so the checks are not counted as the build's work.
-            panic!("arrangement invariant violated: {e}");
-        }
         arr
     }
 

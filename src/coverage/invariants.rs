@@ -26,17 +26,7 @@ impl Partition {
     pub fn check(&self, kernel: &Kernel) -> Result<(), InvariantError> {
         let rotations = self.arrangement.rotations(kernel);
         self.arrangement.check_with(&rotations)?;
-        self.check_own(kernel, &rotations)
-    }
-
-    /// [`Partition::check`] without the arrangement's own invariants (which its build checked),
-    /// with the order around every vertex already computed.
-    pub(crate) fn check_own(
-        &self,
-        kernel: &Kernel,
-        rotations: &[Vec<HalfEdge>],
-    ) -> Result<(), InvariantError> {
-        self.check_labels(rotations)?;
+        self.check_labels(&rotations)?;
         let tol = self.area_tolerance();
         let areas = self
             .cell_area
@@ -52,7 +42,7 @@ impl Partition {
             "areas add up to {total}, |Ω| = {} (tolerance {tol})",
             self.region_area
         );
-        self.check_loops(kernel, tol)
+        self.check_loops(kernel, &rotations, tol)
     }
 
     /// Sides agree with placement, and around each vertex the region between two consecutive
@@ -87,8 +77,13 @@ impl Partition {
         Ok(())
     }
 
-    fn check_loops(&self, kernel: &Kernel, tol: f64) -> Result<(), InvariantError> {
-        let loops = self.loops(kernel);
+    fn check_loops(
+        &self,
+        kernel: &Kernel,
+        rotations: &[Vec<HalfEdge>],
+        tol: f64,
+    ) -> Result<(), InvariantError> {
+        let loops = self.loops_with(kernel, Some(rotations));
         let mut tangents = Tangents::new(self);
         let mut covered = vec![[0u8; 2]; self.sides.len()];
         let mut per_label: BTreeMap<Label, f64> = BTreeMap::new();

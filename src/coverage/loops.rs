@@ -64,6 +64,15 @@ impl Partition {
     /// Where a region touches itself at a vertex, the next sub-arc is the first clockwise from
     /// the arrival direction in the exact order around the vertex.
     pub fn loops(&self, kernel: &Kernel) -> Vec<Loop> {
+        self.loops_with(kernel, None)
+    }
+
+    /// [`Partition::loops`], with the order around every vertex when it was already computed.
+    pub(crate) fn loops_with(
+        &self,
+        kernel: &Kernel,
+        rotations: Option<&[Vec<HalfEdge>]>,
+    ) -> Vec<Loop> {
         let mut tangents = Tangents::new(self);
         let mut seen = vec![[false; 2]; self.sides.len()];
         let mut out = Vec::new();
@@ -80,7 +89,7 @@ impl Partition {
                     seen[cur.edge][(!cur.forward) as usize] = true;
                     hes.push(cur);
                     let Some(v) = self.target(cur) else { break };
-                    let next = self.next_on_boundary(kernel, v, cur, label);
+                    let next = self.next_on_boundary(kernel, rotations, v, cur, label);
                     if next == start || seen[next.edge][(!next.forward) as usize] {
                         break;
                     }
@@ -103,13 +112,27 @@ impl Partition {
         out
     }
 
-    fn next_on_boundary(&self, kernel: &Kernel, v: usize, cur: HalfEdge, label: Label) -> HalfEdge {
+    fn next_on_boundary(
+        &self,
+        kernel: &Kernel,
+        rotations: Option<&[Vec<HalfEdge>]>,
+        v: usize,
+        cur: HalfEdge,
+        label: Label,
+    ) -> HalfEdge {
         let ok = |h: &HalfEdge| self.is_boundary(h.edge) && self.left_of(*h) == label;
-        let candidates: Vec<HalfEdge> = self.leaving(v).filter(ok).collect();
-        if candidates.len() == 1 {
-            return candidates[0];
+        let mut candidates = self.leaving(v).filter(ok);
+        if let (Some(only), None) = (candidates.next(), candidates.next()) {
+            return only;
         }
-        let rot = self.arrangement.rotation(kernel, v);
+        let computed;
+        let rot = match rotations {
+            Some(r) => &r[v],
+            None => {
+                computed = self.arrangement.rotation(kernel, v);
+                &computed
+            }
+        };
         let i = rot
             .iter()
             .position(|h| *h == cur.twin())

@@ -208,7 +208,7 @@ impl Partition {
             .filter_map(|(i, e)| e.map(|e| (e, i)))
             .collect();
         let edges = region.edges();
-        let arrangement = Arrangement::build(kernel, &input, Some(&edges));
+        let arrangement = Arrangement::build_unchecked(kernel, &input, Some(&edges));
         let mut lab = Labeller {
             arr: &arrangement,
             quality: &quality,
@@ -304,7 +304,7 @@ impl Partition {
         {
             // A fresh kernel, so the checks are not counted as the build's work.
             let k = Kernel::new();
-            if let Err(e) = p.check_own(&k, &p.arrangement.rotations(&k)) {
+            if let Err(e) = p.check(&k) {
                 panic!("partition invariant violated: {e}");
             }
         }
