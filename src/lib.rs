@@ -17,8 +17,10 @@
 //! | [`coverage::camera`] | agent state and limits, sensing footprint a, b, q_c, guaranteed ellipse, boundary Jacobians | eqs. (2)–(6), (9), (23)–(27) |
 //! | [`coverage::quality`], [`coverage::density`], [`coverage::region`], [`coverage::swarm`] | quality f and its derivatives, density φ, Ω, the swarm | eqs. (12)–(13), (14) |
 //! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides | — |
-//! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, and the order around each vertex | — |
-//! | [`coverage::partition`] | cells W_i, common regions W_c^l, neutral region O, their loops, areas by Green's theorem, H | eqs. (14)–(18) |
+//! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, the order around each vertex, and its invariants ([`arrangement::check`], with `Partition::check`) | — |
+//! | [`coverage::frame`] | the local frame the model is evaluated in (origin: Ω's first vertex), densities and drawings in user coordinates | — |
+//! | [`coverage::partition`] | cells W_i, common regions W_c^l, neutral region O, areas by Green's theorem about each region's own point, H | eqs. (14)–(18) |
+//! | [`coverage::loops`] | the regions' boundary loops, their orientation from exact predicates, the pieces of each cell | — |
 //! | [`coverage::integrals`] | closed-form arc integrals and Gauss–Legendre quadrature for a density | — |
 //! | [`coverage::gradient`](mod@coverage::gradient) | ∂H/∂X_i, one-sided at ties of quality | eqs. (18)–(22), corrected in proofs/gradient.md |
 //! | [`coverage::check`] | finite differences of the exact H with Richardson extrapolation | — |

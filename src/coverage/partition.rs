@@ -1,7 +1,7 @@
 //! The paper's partition (eqs. 14–16 and the remarks after eq. 17): cells W_i, common regions
 //! W_c^l, the neutral region O, each as labelled sub-arcs of the arrangement; exact areas by
 //! Green's theorem, each label's taken about a point of its own, and the objective H (eq. 17).
-//! Its boundary loops are in [`super::loops`], its invariants in [`super::invariants`].
+//! Its boundary loops are in [`super::loops`], its invariants in [`Partition::check`].
 //! proofs/partition.md derives the classification rule and the area identity.
 
 use super::density::Density;
