@@ -675,3 +675,61 @@ proptest! {
         prop_assert!(part.neutral_area >= -1e-12 * part.region_area);
     }
 }
+
+/// A density keeps seeing the user's coordinates when the partition is computed in a local
+/// frame: a swarm and a Gaussian mixture translated together (exactly, onto the 2⁻²⁰ grid) give
+/// the same masses, H and gradient. Not bit for bit: the density is evaluated at the user point
+/// local + o, rounded at the offset's magnitude. (At UTM-sized offsets the density quadrature
+/// itself does not finish, on main as here: its absolute tolerance of 10⁻¹² is below the rounding
+/// of Φ ≈ base·x ≈ 10⁵ — the quadrature's defect, not the frame's.)
+#[test]
+fn densities_see_user_coordinates_in_a_translated_frame() {
+    use ptzcov::coverage::{GaussianBump, GaussianMixture};
+    use std::sync::Arc;
+    let s = random_swarm(11, 5);
+    let mixture = |by: [f64; 2]| {
+        Arc::new(GaussianMixture {
+            base: 0.2,
+            bumps: vec![
+                GaussianBump {
+                    weight: 2.0,
+                    mean: [1.5 + by[0], 1.0 + by[1]],
+                    sigma: [0.4, 0.3],
+                },
+                GaussianBump {
+                    weight: 1.0,
+                    mean: [0.75 + by[0], 1.75 + by[1]],
+                    sigma: [0.25, 0.5],
+                },
+            ],
+        })
+    };
+    let k = Kernel::new();
+    let mut base = snapped_translate(&s, [0.0, 0.0]);
+    base.density = mixture([0.0, 0.0]);
+    let p = Partition::new(&base, &k);
+    let g = gradient(&p, &base);
+    for by in [[4096.0, -1024.0]] {
+        let mut t = snapped_translate(&s, by);
+        t.density = mixture(by);
+        let q = Partition::new(&t, &k);
+        assert_ne!(q.frame.origin(), [0.0, 0.0]);
+        let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
+        assert!(rel(q.objective(), p.objective()) < 1e-9, "{by:?}");
+        for (a, b) in q.cell_mass.iter().zip(&p.cell_mass) {
+            assert!((a - b).abs() < 1e-9 * p.objective(), "{by:?}: {a} vs {b}");
+        }
+        let gmax = g
+            .iter()
+            .flat_map(|x| x.value)
+            .fold(0.0f64, |m, x| m.max(x.abs()));
+        for (a, b) in gradient(&q, &t).iter().zip(&g) {
+            for i in 0..6 {
+                assert!(
+                    (a.value[i] - b.value[i]).abs() < 1e-8 * gmax,
+                    "{by:?}: {a:?} vs {b:?}"
+                );
+            }
+        }
+    }
+}
