@@ -5,6 +5,7 @@
 
 use super::density::Density;
 use super::region::Region;
+use std::borrow::Cow;
 
 /// An origin o: local coordinates are user coordinates minus o.
 ///
@@ -22,7 +23,7 @@ pub struct Frame {
 }
 
 /// Whether `a − b` is exact in `f64` (the rounding error of the difference, by TwoSum, is 0).
-pub(crate) fn difference_is_exact(a: f64, b: f64) -> bool {
+fn difference_is_exact(a: f64, b: f64) -> bool {
     let s = a - b;
     let bb = s - a;
     s.is_finite() && (a - (s - bb)) + (-b - bb) == 0.0
@@ -37,20 +38,25 @@ impl Frame {
     /// The frame of Ω and Ω in it: in each coordinate the origin is the first vertex's, when
     /// every vertex minus it is exact (Sterbenz: always, for vertices within a factor 2 of each
     /// other), else 0. So the local Ω is exactly the translate of Ω, and a translate of Ω by an
-    /// offset that keeps its vertices exact has the same local Ω.
-    pub fn for_region(region: &Region) -> (Frame, Region) {
+    /// offset that keeps its vertices exact has the same local Ω. Ω itself is borrowed when the
+    /// origin is 0.
+    pub fn for_region(region: &Region) -> (Frame, Cow<'_, Region>) {
         let v = region.vertices();
         let origin: [f64; 2] = std::array::from_fn(|k| {
             let o = v[0][k];
-            if v.iter().all(|p| difference_is_exact(p[k], o)) {
+            if o != 0.0 && v.iter().all(|p| difference_is_exact(p[k], o)) {
                 o
             } else {
                 0.0
             }
         });
-        match region.translated(origin) {
-            Some(local) => (Frame { origin }, local),
-            None => (Frame::identity(), region.clone()),
+        if origin == [0.0, 0.0] {
+            (Frame::identity(), Cow::Borrowed(region))
+        } else {
+            (
+                Frame { origin },
+                Cow::Owned(region.translated_exactly(origin)),
+            )
         }
     }
 

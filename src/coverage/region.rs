@@ -195,17 +195,16 @@ impl Region {
             .collect()
     }
 
-    /// Ω translated by −`by`, when that is exact for every vertex (`None` otherwise): the same
-    /// polygon in a frame with origin `by` ([`super::Frame`]).
-    pub fn translated(&self, by: [f64; 2]) -> Option<Region> {
-        let exact = |v: &[f64; 2]| (0..2).all(|k| super::frame::difference_is_exact(v[k], by[k]));
-        self.vertices.iter().all(exact).then(|| Region {
+    /// Ω translated by −`by`, the same polygon in a frame with origin `by` ([`super::Frame`]);
+    /// the caller has checked that every vertex minus `by` is exact.
+    pub(crate) fn translated_exactly(&self, by: [f64; 2]) -> Region {
+        Region {
             vertices: self
                 .vertices
                 .iter()
                 .map(|v| [v[0] - by[0], v[1] - by[1]])
                 .collect(),
-        })
+        }
     }
 
     /// Area by the shoelace formula.

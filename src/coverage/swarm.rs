@@ -102,7 +102,7 @@ impl Swarm {
     }
 
     /// The frame the partition is computed in, and Ω in it ([`Frame::for_region`]).
-    pub fn frame(&self) -> (Frame, Region) {
+    pub fn frame(&self) -> (Frame, std::borrow::Cow<'_, Region>) {
         Frame::for_region(&self.region)
     }
 
