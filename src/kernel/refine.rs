@@ -47,8 +47,8 @@ fn unit_point(key: f64) -> ([f64; 2], [f64; 2]) {
     let d = 1.0 + w * w;
     let u = [sign * (1.0 - w * w) / d, 2.0 * w / d];
     // d/dw of (±(1 − w²), 2w)/(1 + w²) is (∓4w, 2(1 − w²))/(1 + w²)², and dw/dκ = sign.
-    let dd = d * d;
-    let du = [-4.0 * w / dd, sign * 2.0 * (1.0 - w * w) / dd];
+    let inv2 = 1.0 / (d * d);
+    let du = [-4.0 * w * inv2, sign * 2.0 * (1.0 - w * w) * inv2];
     (u, du)
 }
 
