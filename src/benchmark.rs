@@ -6,7 +6,7 @@ use crate::arrangement::Arrangement;
 use crate::arrangement::candidates::overlapping_pairs;
 use crate::coverage::baseline::polygon_partition;
 use crate::coverage::{Partition, Swarm, gradient};
-use crate::kernel::{Ellipse, Kernel};
+use crate::kernel::{Ellipse, Kernel, Predicate};
 use crate::workload::{random_ellipses, random_swarm};
 use serde::Serialize;
 use std::hint::black_box;
@@ -96,8 +96,8 @@ pub fn quick(case_studies: &[(String, Swarm)]) -> Report {
     });
     let c = k.counters();
     let kernel_pair_ns = per_batch / pairs.len() as f64 * 1e9;
-    let exact_fallback_fraction =
-        c.pair_exact as f64 / (c.pair_exact + c.pair_filter).max(1) as f64;
+    let exact_fallback_fraction = c.exact(Predicate::Pair) as f64
+        / (c.exact(Predicate::Pair) + c.filter(Predicate::Pair)).max(1) as f64;
     let arrangement = [10usize, 100, 300, 1000, 10000]
         .iter()
         .map(|&n| {

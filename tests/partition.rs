@@ -300,7 +300,7 @@ fn through_a_vertex_and_tangent_to_an_edge() {
     assert!((p.cell_area[0] - mart).abs() < 25.0 * 2.0 * PI.powi(3) / 3.0 / 4096f64.powi(2) * 2.0);
     assert_consistent(&p);
     assert!(
-        p.counters.segment_exact > 0,
+        p.counters.exact(ptzcov::kernel::Predicate::Segment) > 0,
         "the vertex and the tangency need the exact path"
     );
 }

@@ -58,19 +58,9 @@ impl Ellipse {
         if !c.iter().chain(m.iter().flatten()).all(|v| v.is_finite()) {
             return Err(CurveError::NonFinite);
         }
-        // Exact sign of m11·m22 − m21·m12 (robust's orient2d is exact for f64 input).
-        let det = robust::orient2d(
-            robust::Coord { x: 0.0, y: 0.0 },
-            robust::Coord {
-                x: m[0][0],
-                y: m[1][0],
-            },
-            robust::Coord {
-                x: m[0][1],
-                y: m[1][1],
-            },
-        );
-        if det <= 0.0 {
+        // Exact sign of m11·m22 − m21·m12, for every finite entry (tiny and huge ones too).
+        let det = super::orient2d([0.0, 0.0], [m[0][0], m[1][0]], [m[0][1], m[1][1]]);
+        if det != Some(std::cmp::Ordering::Greater) {
             return Err(CurveError::NotPositivelyOriented);
         }
         Ok(Ellipse { c, m })
@@ -86,6 +76,15 @@ impl Ellipse {
     pub fn from_axes(c: [f64; 2], a: f64, b: f64, theta: f64) -> Result<Self, CurveError> {
         let (s, co) = theta.sin_cos();
         Ellipse::new(c, [[a * co, -b * s], [a * s, b * co]])
+    }
+
+    /// The ellipse scaled by 2^k about the origin, or `None` unless that is exact for every entry
+    /// (no bit lost to underflow, no overflow).
+    pub(crate) fn scaled(&self, k: i32) -> Option<Ellipse> {
+        Some(Ellipse {
+            c: scale_exact(self.c, k)?,
+            m: [scale_exact(self.m[0], k)?, scale_exact(self.m[1], k)?],
+        })
     }
 
     /// The centre `c`.
@@ -166,6 +165,14 @@ impl Segment {
         Ok(Segment { p, q })
     }
 
+    /// The segment scaled by 2^k about the origin, or `None` unless that is exact.
+    pub(crate) fn scaled(&self, k: i32) -> Option<Segment> {
+        Some(Segment {
+            p: scale_exact(self.p, k)?,
+            q: scale_exact(self.q, k)?,
+        })
+    }
+
     /// The start point (s = 0).
     pub fn start(&self) -> [f64; 2] {
         self.p
@@ -198,6 +205,20 @@ impl Segment {
     }
 }
 
+/// `v·2^k` for both coordinates, if exact: scaling back must give `v` again.
+pub(crate) fn scale_exact(v: [f64; 2], k: i32) -> Option<[f64; 2]> {
+    let w = v.map(|x| libm::scalbn(x, k));
+    (w.map(|x| libm::scalbn(x, -k)) == v && w.iter().all(|x| x.is_finite())).then_some(w)
+}
+
+/// The power of two 2^k that brings the largest magnitude among `values` into [1, 2), if it is
+/// not 1 already (`None` also when every value is zero).
+pub(crate) fn normalising_exponent(values: impl Iterator<Item = f64>) -> Option<i32> {
+    let max = values.fold(0.0f64, |m, v| m.max(v.abs()));
+    let k = -libm::ilogb(max);
+    (max > 0.0 && k != 0).then_some(k)
+}
+
 /// Either curve kind, as the arrangement stores them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Curve {
@@ -208,6 +229,23 @@ pub enum Curve {
 }
 
 impl Curve {
+    /// The curve scaled by 2^k about the origin, or `None` unless that is exact.
+    pub(crate) fn scaled(&self, k: i32) -> Option<Curve> {
+        match self {
+            Curve::Ellipse(e) => e.scaled(k).map(Curve::Ellipse),
+            Curve::Segment(s) => s.scaled(k).map(Curve::Segment),
+        }
+    }
+
+    /// Every coordinate of the curve.
+    pub(crate) fn entries(&self) -> impl Iterator<Item = f64> {
+        let v: [f64; 6] = match self {
+            Curve::Ellipse(e) => [e.c[0], e.c[1], e.m[0][0], e.m[0][1], e.m[1][0], e.m[1][1]],
+            Curve::Segment(s) => [s.p[0], s.p[1], s.q[0], s.q[1], 0.0, 0.0],
+        };
+        v.into_iter()
+    }
+
     /// Conservative bounding box `[xmin, ymin, xmax, ymax]`.
     pub fn bbox(&self) -> [f64; 4] {
         match self {

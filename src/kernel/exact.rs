@@ -1,10 +1,10 @@
-//! Exact univariate polynomials over ℚ (rug) and real algebraic numbers given by an isolating
-//! interval: square-free decomposition (Yun), Sturm sequences, root isolation, refinement and
-//! exact comparison. The decision procedure is in proofs/intersection.md ("The exact path").
+//! Exact univariate polynomials: algebra over ℚ (rug's `Rational`: square-free decomposition by
+//! Yun, gcd, Sturm sequences) and sign evaluation over ℤ ([`ZPoly`]), which needs no fraction
+//! normalisation and so keeps the cost of each evaluation linear in the bit sizes involved. The
+//! decision procedure is in proofs/intersection.md ("The exact path").
 
-use rug::Rational;
+use rug::{Integer, Rational};
 use std::cmp::Ordering;
-use std::sync::Arc;
 
 /// Coefficients from the constant term up, without trailing zeros (the zero polynomial is empty).
 pub(crate) type Poly = Vec<Rational>;
@@ -22,22 +22,19 @@ pub(crate) fn degree(p: &[Rational]) -> Option<usize> {
     p.len().checked_sub(1)
 }
 
-/// p(x).
-pub(crate) fn eval(p: &[Rational], x: &Rational) -> Rational {
-    let mut acc = Rational::new();
-    for c in p.iter().rev() {
-        acc *= x;
-        acc += c;
+fn sign_of(o: Ordering) -> i8 {
+    match o {
+        Ordering::Less => -1,
+        Ordering::Equal => 0,
+        Ordering::Greater => 1,
     }
-    acc
 }
 
 /// Sign of p(x): −1, 0 or 1.
 pub(crate) fn sign_at(p: &[Rational], x: &Rational) -> i8 {
-    match eval(p, x).cmp0() {
-        Ordering::Less => -1,
-        Ordering::Equal => 0,
-        Ordering::Greater => 1,
+    match trim(p.to_vec()) {
+        q if q.is_empty() => 0,
+        q => ZPoly::primitive(&q).sign_at(x),
     }
 }
 
@@ -52,7 +49,7 @@ fn derivative(p: &[Rational]) -> Poly {
 }
 
 /// Quotient and remainder of `a` by non-zero `b`.
-fn divrem(a: &[Rational], b: &[Rational]) -> (Poly, Poly) {
+pub(crate) fn divrem(a: &[Rational], b: &[Rational]) -> (Poly, Poly) {
     let db = b.len() - 1;
     let mut r: Poly = a.to_vec();
     if r.len() <= db {
@@ -89,6 +86,19 @@ pub(crate) fn gcd(a: &[Rational], b: &[Rational]) -> Poly {
     monic(x)
 }
 
+fn sub(a: &[Rational], b: &[Rational]) -> Poly {
+    let n = a.len().max(b.len());
+    (0..n)
+        .map(|i| {
+            let x = a.get(i).cloned().unwrap_or_default();
+            match b.get(i) {
+                Some(y) => x - y,
+                None => x,
+            }
+        })
+        .collect()
+}
+
 /// Yun's square-free decomposition of non-constant `p`: factors f_k (monic, square-free,
 /// pairwise coprime) with p = lead · Π f_k^k, returned as `(f_k, k)` for non-constant f_k.
 pub(crate) fn squarefree_decomposition(p: &[Rational]) -> Vec<(Poly, usize)> {
@@ -112,26 +122,14 @@ pub(crate) fn squarefree_decomposition(p: &[Rational]) -> Vec<(Poly, usize)> {
     out
 }
 
-fn sub(a: &[Rational], b: &[Rational]) -> Poly {
-    let n = a.len().max(b.len());
-    (0..n)
-        .map(|i| {
-            let x = a.get(i).cloned().unwrap_or_default();
-            match b.get(i) {
-                Some(y) => x - y,
-                None => x,
-            }
-        })
-        .collect()
-}
-
 /// The square-free part of non-zero `p`: p / gcd(p, p'), monic.
 pub(crate) fn squarefree_part(p: &[Rational]) -> Poly {
     let g = gcd(p, &derivative(p));
     monic(divrem(p, &g).0)
 }
 
-fn sturm_sequence(p: &[Rational]) -> Vec<Poly> {
+/// The Sturm sequence of square-free `p`, each member as a positive multiple over ℤ.
+pub(crate) fn sturm_sequence(p: &[Rational]) -> Vec<ZPoly> {
     let mut seq = vec![p.to_vec(), derivative(p)];
     while let Some(last) = seq.last().filter(|q| !q.is_empty()) {
         let prev = &seq[seq.len() - 2];
@@ -141,227 +139,104 @@ fn sturm_sequence(p: &[Rational]) -> Vec<Poly> {
         }
         seq.push(r.into_iter().map(|c| -c).collect());
     }
-    seq
+    seq.iter()
+        .filter(|q| !q.is_empty())
+        .map(|q| ZPoly::primitive(q))
+        .collect()
 }
 
-fn sign_variations(seq: &[Poly], x: &Rational) -> usize {
-    let signs: Vec<i8> = seq
-        .iter()
-        .map(|q| sign_at(q, x))
-        .filter(|&s| s != 0)
-        .collect();
-    signs.windows(2).filter(|w| w[0] != w[1]).count()
+/// Sign changes of a Sturm sequence at `x`.
+pub(crate) fn sign_variations(seq: &[ZPoly], x: &Rational) -> usize {
+    let mut last = 0i8;
+    let mut n = 0;
+    for q in seq {
+        let s = q.sign_at(x);
+        if s != 0 {
+            if last != 0 && s != last {
+                n += 1;
+            }
+            last = s;
+        }
+    }
+    n
 }
 
-/// An upper bound on the absolute value of every root (Cauchy).
-fn root_bound(p: &[Rational]) -> Rational {
+/// A power of two 2^k ≥ every |root| of `p` (Cauchy's bound 1 + max|a_i/a_n|, rounded up), so
+/// bisection from ±2^k only meets dyadic points.
+pub(crate) fn root_bound(p: &[Rational]) -> Rational {
     let lead = Rational::from(p[p.len() - 1].abs_ref());
     let max = p[..p.len() - 1]
         .iter()
         .map(|c| Rational::from(c.abs_ref()) / &lead)
         .max()
         .unwrap_or_default();
-    max + 1u32
+    let cauchy = max + 1u32;
+    // n/d < 2^bits(n) / 2^(bits(d) − 1), and n ≥ d since the bound is at least 1.
+    let bits = cauchy.numer().significant_bits() + 1 - cauchy.denom().significant_bits();
+    Rational::from(Integer::from(1) << bits)
 }
 
-/// A real algebraic number: the unique root of the square-free `poly` in the closed interval
-/// `[lo, hi]`. Either `lo == hi` (the root is that rational) or `poly` has opposite non-zero signs
-/// at `lo` and `hi`.
-#[derive(Debug, Clone)]
-pub(crate) struct RealAlg {
-    pub poly: Arc<Poly>,
-    pub lo: Rational,
-    pub hi: Rational,
-}
+/// A polynomial with integer coefficients, constant term first, non-zero. Its sign at a rational
+/// n/d (d > 0) is that of the integer d^deg·p(n/d), computed without any gcd.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub(crate) struct ZPoly(Vec<Integer>);
 
-impl RealAlg {
-    /// The rational number `x`.
-    pub fn rational(x: Rational) -> Self {
-        let poly = Arc::new(vec![Rational::from(-&x), Rational::from(1)]);
-        RealAlg {
-            poly,
-            lo: x.clone(),
-            hi: x,
+impl ZPoly {
+    /// The primitive positive multiple of non-zero `p` (trailing zeros removed): the same sign as
+    /// `p` everywhere, with coprime integer coefficients.
+    pub fn primitive(p: &[Rational]) -> ZPoly {
+        let p = trim(p.to_vec());
+        let mut l = Integer::from(1);
+        for c in &p {
+            l.lcm_mut(c.denom());
         }
+        let mut z: Vec<Integer> = p
+            .iter()
+            .map(|c| c.numer() * Integer::from(&l / c.denom()))
+            .collect();
+        let mut g = Integer::new();
+        for c in &z {
+            g.gcd_mut(c);
+        }
+        if g > 1 {
+            z.iter_mut().for_each(|c| c.div_exact_mut(&g));
+        }
+        ZPoly(z)
     }
 
-    /// The root of square-free `poly` in `[lo, hi]`, where the caller knows there is exactly one.
-    pub fn from_isolating(poly: Arc<Poly>, lo: Rational, hi: Rational) -> Self {
-        if sign_at(&poly, &lo) == 0 {
-            return RealAlg::rational(lo);
-        }
-        if sign_at(&poly, &hi) == 0 {
-            return RealAlg::rational(hi);
-        }
-        RealAlg { poly, lo, hi }
+    /// Degree.
+    pub fn degree(&self) -> usize {
+        self.0.len() - 1
     }
 
-    /// Whether the value is the rational `lo == hi`.
-    pub fn is_rational(&self) -> bool {
-        self.lo == self.hi
+    /// The coefficients over ℚ.
+    pub fn to_rational(&self) -> Poly {
+        self.0.iter().map(|c| Rational::from(c.clone())).collect()
     }
 
-    /// Halves the interval, keeping the root.
-    pub fn bisect(&mut self) {
-        if self.is_rational() {
-            return;
-        }
-        let mid = Rational::from(&self.lo + &self.hi) / 2u32;
-        self.restrict_at(mid);
-    }
-
-    /// Replaces the interval by the half on the root's side of `x`, or by `x` itself when it is
-    /// the root; `x` must lie in `[lo, hi]`.
-    fn restrict_at(&mut self, x: Rational) {
-        let s = sign_at(&self.poly, &x);
-        if s == 0 {
-            *self = RealAlg::rational(x);
-        } else if s == sign_at(&self.poly, &self.lo) {
-            self.lo = x;
-        } else {
-            self.hi = x;
-        }
-    }
-
-    /// Whether the root lies in the closed interval `[a, b]`, a subinterval of `[lo, hi]`.
-    fn root_in(&self, a: &Rational, b: &Rational) -> bool {
-        if self.is_rational() {
-            return *a <= self.lo && self.lo <= *b;
-        }
-        let (sa, sb) = (sign_at(&self.poly, a), sign_at(&self.poly, b));
-        sa == 0 || sb == 0 || sa != sb
-    }
-
-    /// Shrinks the interval to width at most `w`.
-    pub fn refine_to(&mut self, w: &Rational) {
-        while !self.is_rational() && Rational::from(&self.hi - &self.lo) > *w {
-            self.bisect();
-        }
-    }
-
-    /// Exact comparison of two real algebraic numbers.
-    pub fn cmp(&self, other: &RealAlg) -> Ordering {
-        let (mut x, mut y) = (self.clone(), other.clone());
-        let mut common: Option<Poly> = None;
-        loop {
-            if x.hi < y.lo {
-                return Ordering::Less;
-            }
-            if y.hi < x.lo {
-                return Ordering::Greater;
-            }
-            if x.is_rational() && y.is_rational() {
-                return x.lo.cmp(&y.lo);
-            }
-            // Both roots in the overlap J and a common factor vanishing in J: equal.
-            let a = (&x.lo).max(&y.lo).clone();
-            let b = (&x.hi).min(&y.hi).clone();
-            let (xin, yin) = (x.root_in(&a, &b), y.root_in(&a, &b));
-            if xin && yin {
-                let g = common.get_or_insert_with(|| gcd(&x.poly, &y.poly));
-                if degree(g).is_some_and(|n| n > 0) {
-                    let gr = RealAlg {
-                        poly: Arc::new(g.clone()),
-                        lo: a.clone(),
-                        hi: b.clone(),
-                    };
-                    if gr.root_in(&a, &b) {
-                        return Ordering::Equal;
-                    }
-                }
-                x.shrink_to(&a, &b);
-                y.shrink_to(&a, &b);
-                x.bisect();
-                y.bisect();
-            } else {
-                // A root outside the closed overlap J has positive distance from it: halving
-                // its interval eventually separates the two intervals.
-                if !xin {
-                    x.bisect();
-                }
-                if !yin {
-                    y.bisect();
+    /// d^deg·p(n/d) for x = n/d in lowest terms: an integer with the sign of p(x).
+    pub fn value_at(&self, x: &Rational) -> Integer {
+        let (n, d) = (x.numer(), x.denom());
+        let deg = self.degree();
+        let mut acc = self.0[deg].clone();
+        // Dyadic points (bisection, keys) scale by shifts; other denominators by powers of d.
+        let shift = d.is_power_of_two().then(|| d.significant_bits() - 1);
+        let mut dpow = Integer::from(1);
+        for (j, c) in self.0[..deg].iter().rev().enumerate() {
+            acc *= n;
+            match shift {
+                Some(s) => acc += Integer::from(c << (s * (j as u32 + 1))),
+                None => {
+                    dpow *= d;
+                    acc += Integer::from(c * &dpow);
                 }
             }
         }
+        acc
     }
 
-    fn shrink_to(&mut self, a: &Rational, b: &Rational) {
-        if self.is_rational() {
-            return;
-        }
-        if *a > self.lo {
-            self.restrict_at(a.clone());
-        }
-        if !self.is_rational() && *b < self.hi {
-            self.restrict_at(b.clone());
-        }
+    /// Sign of p(x).
+    pub fn sign_at(&self, x: &Rational) -> i8 {
+        sign_of(self.value_at(x).cmp0())
     }
-
-    /// A rational approximation: the midpoint.
-    pub fn midpoint(&self) -> Rational {
-        Rational::from(&self.lo + &self.hi) / 2u32
-    }
-}
-
-/// The real roots of square-free non-constant `p`, increasing, each as a [`RealAlg`].
-pub(crate) fn isolate_real_roots(p: &[Rational]) -> Vec<RealAlg> {
-    let mut out = Vec::new();
-    let mut rest = trim(p.to_vec());
-    // Rational roots met at bisection points are deflated away, so the Sturm invariant
-    // (no root at an interval end) holds for what remains.
-    'restart: loop {
-        match degree(&rest) {
-            None | Some(0) => break,
-            Some(1) => {
-                out.push(RealAlg::rational(-Rational::from(&rest[0] / &rest[1])));
-                break;
-            }
-            _ => {}
-        }
-        let shared = Arc::new(rest.clone());
-        let seq = sturm_sequence(&rest);
-        let bound = root_bound(&rest);
-        let lo = Rational::from(-&bound);
-        let mut stack = vec![(
-            lo.clone(),
-            bound.clone(),
-            sign_variations(&seq, &lo),
-            sign_variations(&seq, &bound),
-        )];
-        let mut found = Vec::new();
-        while let Some((a, b, va, vb)) = stack.pop() {
-            let n = va - vb;
-            if n == 0 {
-                continue;
-            }
-            if n == 1 {
-                found.push(RealAlg {
-                    poly: shared.clone(),
-                    lo: a,
-                    hi: b,
-                });
-                continue;
-            }
-            let m = Rational::from(&a + &b) / 2u32;
-            if sign_at(&rest, &m) == 0 {
-                out.push(RealAlg::rational(m.clone()));
-                rest = divrem(&rest, &[Rational::from(-&m), Rational::from(1)]).0;
-                continue 'restart;
-            }
-            let vm = sign_variations(&seq, &m);
-            stack.push((m.clone(), b, vm, vb));
-            stack.push((a, m, va, vm));
-        }
-        out.extend(found);
-        break;
-    }
-    out.sort_by(|x, y| x.cmp(y));
-    out
-}
-
-/// A refinement width relative to magnitude: max(1, |x|)·2⁻⁶⁰.
-pub(crate) fn relative_width(x: &Rational) -> Rational {
-    let mag = Rational::from(x.abs_ref()).max(Rational::from(1));
-    mag * Rational::from_f64(f64::powi(2.0, -60)).expect("finite")
 }

@@ -1,8 +1,9 @@
 //! Ellipse–ellipse and ellipse–segment intersection: the floating-point filter first, the exact
 //! path when the filter cannot certify its answer (proofs/intersection.md).
 
-use super::curve::{Curve, Ellipse, Segment};
-use super::exact::{self, RealAlg};
+use super::algebraic::{RealAlg, isolate_real_roots};
+use super::curve::{Curve, Ellipse, Segment, normalising_exponent, scale_exact};
+use super::exact;
 use super::fe::{Ab, Fe, ab_range};
 use super::param::{ExactParam, PairSource, Param, key_of_t, key_to_param};
 use super::polys::{self, ellipse_on_line, implicit, line_on_ellipse, quartic};
@@ -167,35 +168,59 @@ fn fe_point(p: &[Fe; 2]) -> ([f64; 2], f64) {
     ([p[0].v, p[1].v], (p[0].e + p[1].e) * (1.0 + SLACK))
 }
 
+/// `x` rounded up and down: a correctly rounded result is within half an ulp of the exact value,
+/// so one step outward bounds it, underflow and overflow included (proofs/intersection.md,
+/// "Outward rounding").
+fn up(x: f64) -> f64 {
+    x.next_up()
+}
+
+fn down(x: f64) -> f64 {
+    x.next_down()
+}
+
 /// Certified bounds `(σ_min, σ_max)` on the singular values of M: the ellipse lies in the disc
 /// of radius σ_max about its centre and contains the disc of radius σ_min. With F = |M|²_F and
-/// D = det M, σ_max² = (F + √(F² − 4D²))/2 and σ_min = D/σ_max; F and D carry `Fe` bounds (D
-/// may cancel), and 10⁻¹² of relative slack covers the few roundings after them.
+/// D = det M > 0, σ_max² = (F + √(F² − 4D²))/2, increasing in F and decreasing in D, and
+/// σ_min = D/σ_max; every operation is rounded outward, so the bounds hold exactly. `(0, ∞)`
+/// when they are not finite.
 fn radii(e: &Ellipse) -> (f64, f64) {
-    let m = e.matrix().map(|r| r.map(Fe::exact));
-    let f = m
-        .iter()
-        .flatten()
-        .fold(Fe::exact(0.0), |acc, v| acc.add(&v.square()));
-    let d = m[0][0].mul(&m[1][1]).sub(&m[0][1].mul(&m[1][0]));
-    let (f_hi, d_lo) = (f.v + f.e, (d.v - d.e).max(0.0));
-    let disc = (f_hi * f_hi - 4.0 * d_lo * d_lo).max(0.0) * (1.0 + 1e-12);
-    let smax = (0.5 * (f_hi + disc.sqrt())).sqrt() * (1.0 + 1e-12);
-    (d_lo / smax * (1.0 - 1e-12), smax)
+    let m = e.matrix();
+    let f_hi = m.iter().flatten().fold(0.0, |acc, v| up(acc + up(v * v)));
+    let d_lo = down(down(m[0][0] * m[1][1]) - up(m[0][1] * m[1][0])).max(0.0);
+    // F ≥ 2D exactly, so F_hi² − 4D_lo² ≥ 0.
+    let disc_hi = up(up(f_hi * f_hi) - down(4.0 * down(d_lo * d_lo))).max(0.0);
+    let smax = up(up(0.5 * up(f_hi + up(disc_hi.sqrt()))).sqrt());
+    let smin = down(d_lo / smax).max(0.0);
+    if smax.is_finite() {
+        (smin, smax)
+    } else {
+        (0.0, f64::INFINITY)
+    }
+}
+
+/// Certified bounds on the distance between the centres, rounded outward.
+fn centre_distance(a: &Ellipse, b: &Ellipse) -> (f64, f64) {
+    let (ca, cb) = (a.center(), b.center());
+    let (mut lo2, mut hi2) = (0.0, 0.0);
+    for k in 0..2 {
+        let d = (ca[k] - cb[k]).abs();
+        let (lo, hi) = (down(d).max(0.0), up(d));
+        lo2 = down(lo2 + down(lo * lo)).max(0.0);
+        hi2 = up(hi2 + up(hi * hi));
+    }
+    (down(lo2.sqrt()).max(0.0), up(hi2.sqrt()))
 }
 
 /// Disjoint or nested by bounding and inscribed discs alone, when the discs decide it.
 fn disc_relation(a: &Ellipse, b: &Ellipse) -> Option<EllipseRelation> {
     let ((amin, amax), (bmin, bmax)) = (radii(a), radii(b));
-    let (ca, cb) = (a.center(), b.center());
-    let (dx, dy) = (ca[0] - cb[0], ca[1] - cb[1]);
-    let dist = (dx * dx + dy * dy).sqrt();
-    let (lo, hi) = (dist * (1.0 - 1e-12), dist * (1.0 + 1e-12));
-    if lo > amax + bmax {
+    let (lo, hi) = centre_distance(a, b);
+    if lo > up(amax + bmax) {
         Some(EllipseRelation::Disjoint)
-    } else if hi + amax < bmin {
+    } else if up(hi + amax) < bmin {
         Some(EllipseRelation::FirstInsideSecond)
-    } else if hi + bmax < amin {
+    } else if up(hi + bmax) < amin {
         Some(EllipseRelation::SecondInsideFirst)
     } else {
         None
@@ -204,11 +229,11 @@ fn disc_relation(a: &Ellipse, b: &Ellipse) -> Option<EllipseRelation> {
 
 /// A bound on the operations along any path of `quartic`'s formulas (8, counted in
 /// proofs/intersection.md), with margin.
-const QUARTIC_DEPTH: u32 = 12;
+pub(crate) const QUARTIC_DEPTH: u32 = 12;
 /// The same for a sample point followed by an implicit or line form (at most 11).
-const SIDE_DEPTH: u32 = 16;
+pub(crate) const SIDE_DEPTH: u32 = 16;
 /// The same for a sample point alone (at most 5).
-const SAMPLE_DEPTH: u32 = 8;
+pub(crate) const SAMPLE_DEPTH: u32 = 8;
 
 /// Whether all of an ellipse's entries suit the [`Ab`] bounds.
 fn in_ab_range(e: &Ellipse) -> bool {
@@ -226,8 +251,50 @@ fn curve_in_ab_range(c: &Curve) -> bool {
     }
 }
 
+/// The curves scaled by the common power of two 2^k that brings their largest coordinate into
+/// [1, 2), when some coordinate does not suit [`Ab`] and the scaling is exact for every
+/// coordinate: relations, parameters and sides are unchanged, and points scale back by 2^−k
+/// (proofs/intersection.md, "Scaling").
+fn normalised<const N: usize>(curves: [Curve; N]) -> Option<(i32, [Curve; N])> {
+    if curves.iter().all(curve_in_ab_range) {
+        return None;
+    }
+    let k = normalising_exponent(curves.iter().flat_map(|c| c.entries()))?;
+    let mut out = curves;
+    for c in out.iter_mut() {
+        *c = c.scaled(k)?;
+    }
+    Some((k, out))
+}
+
+/// A point and its error bound computed on curves scaled by 2^k, scaled back: exact but for
+/// underflow, which errs by less than the smallest subnormal.
+fn unscaled((p, e): ([f64; 2], f64), k: i32) -> ([f64; 2], f64) {
+    if k == 0 {
+        return (p, e);
+    }
+    (
+        p.map(|v| libm::scalbn(v, -k)),
+        libm::scalbn(e, -k).next_up() + f64::from_bits(1),
+    )
+}
+
 /// The filter for two ellipses; `None` hands over to the exact path.
 pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseIntersection> {
+    let source = [Curve::Ellipse(*a), Curve::Ellipse(*b)];
+    match normalised(source) {
+        Some((k, [Curve::Ellipse(sa), Curve::Ellipse(sb)])) => filter_pair(&sa, &sb, source, k),
+        _ => filter_pair(a, b, source, 0),
+    }
+}
+
+/// The filter on two ellipses scaled by 2^k from `source`.
+fn filter_pair(
+    a: &Ellipse,
+    b: &Ellipse,
+    source: [Curve; 2],
+    k: i32,
+) -> Option<EllipseIntersection> {
     if let Some(relation) = disc_relation(a, b) {
         return Some(EllipseIntersection {
             relation,
@@ -242,17 +309,17 @@ pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseInterse
         quartic::<Fe>(a, b)
     };
     let roots = certified_real_roots(&coeffs)?;
-    let (ca, cb) = (Curve::Ellipse(*a), Curve::Ellipse(*b));
+    let [ca, cb] = source;
     let roots = roots.as_slice();
     // Roots come increasing in t, hence in key on A; the keys on B must be isolating too.
     let mut keys_a = [(0.0, 0.0, 0.0); 4];
     let mut keys_b = keys_a;
     let mut pts = [([0.0; 2], 0.0); 4];
-    for (k, r) in roots.iter().enumerate() {
-        keys_a[k] = key_from_t(r.t, r.rad)?;
+    for (i, r) in roots.iter().enumerate() {
+        keys_a[i] = key_from_t(r.t, r.rad)?;
         let p = ellipse_point_fe(a, r.t, r.rad)?;
-        keys_b[k] = key_from_point(b, &p)?;
-        pts[k] = fe_point(&p);
+        keys_b[i] = key_from_point(b, &p)?;
+        pts[i] = unscaled(fe_point(&p), k);
     }
     let n = roots.len();
     let mut sorted_b = keys_b;
@@ -261,8 +328,8 @@ pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseInterse
         return None;
     }
     let points = (0..n)
-        .map(|k| {
-            let (ka, kb, (point, point_error)) = (keys_a[k], keys_b[k], pts[k]);
+        .map(|i| {
+            let (ka, kb, (point, point_error)) = (keys_a[i], keys_b[i], pts[i]);
             IntersectionPoint {
                 on_first: Param::filtered(ka.0, ka.1, ka.2, PairSource { on: ca, other: cb }),
                 on_second: Param::filtered(kb.0, kb.1, kb.2, PairSource { on: cb, other: ca }),
@@ -275,14 +342,13 @@ pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseInterse
     let relation = if points.is_empty() {
         // P_AB(0) = G_B(c_A + M_A e₁): the sign of the constant coefficient places A.
         let a_in_b = coeffs[0].sign()?;
-        let pb = [
-            b.center()[0] + b.matrix()[0][0],
-            b.center()[1] + b.matrix()[1][0],
-        ];
+        // G_A(c_B + M_B e₁) places B; the point's rounding is carried in its Fe bound.
+        let (cb, mb) = (b.center(), b.matrix());
+        let pb = [0, 1].map(|r| Fe::exact(cb[r]).add(&Fe::exact(mb[r][0])));
         let b_in_a = if a_in_b < 0 {
             1
         } else {
-            implicit::<Fe>(a, &pb.map(Fe::exact)).sign()?
+            implicit::<Fe>(a, &pb).sign()?
         };
         containment_relation(a_in_b, b_in_a, false)
     } else {
@@ -299,7 +365,7 @@ pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseInterse
 }
 
 /// The relation from the signs of each curve's sample point in the other (negative: inside).
-fn containment_relation(a_in_b: i8, b_in_a: i8, touching: bool) -> EllipseRelation {
+pub(crate) fn containment_relation(a_in_b: i8, b_in_a: i8, touching: bool) -> EllipseRelation {
     match (a_in_b < 0, b_in_a < 0, touching) {
         (true, _, false) => EllipseRelation::FirstInsideSecond,
         (_, true, false) => EllipseRelation::SecondInsideFirst,
@@ -321,8 +387,8 @@ fn exact_roots(full: Vec<Rational>, on_ellipse: bool) -> Vec<(ExactParam, u8)> {
     let deg = exact::degree(&p).unwrap_or(0);
     if deg > 0 {
         for (f, k) in exact::squarefree_decomposition(&p) {
-            for mut r in exact::isolate_real_roots(&f) {
-                r.refine_to(&exact::relative_width(&r.midpoint()));
+            for mut r in isolate_real_roots(&f) {
+                r.refine_bits(60);
                 out.push((ExactParam::Finite(r), k as u8));
             }
         }
@@ -357,7 +423,7 @@ fn point_box(curve: &Curve, x: &ExactParam) -> PointBox {
             let cos = (Rational::from(1) - &t2) / &den;
             let sin = Rational::from(&t * 2u32) / &den;
             let (c, m) = (e.center(), e.matrix());
-            let width = Rational::from(&r.hi - &r.lo);
+            let width = Rational::from(r.hi() - r.lo());
             let row = |k: usize| {
                 let centre = q(c[k]) + q(m[k][0]) * cos.clone() + q(m[k][1]) * sin.clone();
                 let lip = q(m[k][0].abs()) + q(m[k][1].abs());
@@ -371,7 +437,7 @@ fn point_box(curve: &Curve, x: &ExactParam) -> PointBox {
         }
         (Curve::Segment(s), ExactParam::Finite(r)) => {
             let sm = r.midpoint();
-            let half = Rational::from(&r.hi - &r.lo) / 2u32;
+            let half = Rational::from(r.hi() - r.lo()) / 2u32;
             let (p, e) = (s.start(), s.end());
             let row = |k: usize| {
                 let f = q(e[k]) - q(p[k]);
@@ -399,9 +465,9 @@ fn boxes_meet(a: &PointBox, b: &PointBox) -> bool {
     })
 }
 
-fn bisect(x: &mut ExactParam) {
+fn refine(x: &mut ExactParam, bits: u32) {
     if let ExactParam::Finite(r) = x {
-        r.bisect();
+        r.refine_bits(bits);
     }
 }
 
@@ -414,7 +480,9 @@ fn match_points(
     right: &mut [(ExactParam, u8)],
 ) -> Vec<usize> {
     // Terminates: both lists name the same points, and distinct points are a positive distance
-    // apart, so halving every interval eventually separates their boxes.
+    // apart, so shrinking every interval eventually separates their boxes. The precision doubles
+    // each round, so points 2^−b apart take about log₂ b rounds.
+    let mut bits = 60;
     loop {
         let lb: Vec<_> = left.iter().map(|x| point_box(lc, &x.0)).collect();
         let rb: Vec<_> = right.iter().map(|x| point_box(rc, &x.0)).collect();
@@ -430,8 +498,9 @@ fn match_points(
         if unique && used.iter().all(|&u| u <= 1) {
             return hits.into_iter().map(|h| h[0]).collect();
         }
-        left.iter_mut().for_each(|x| bisect(&mut x.0));
-        right.iter_mut().for_each(|x| bisect(&mut x.0));
+        bits *= 2;
+        left.iter_mut().for_each(|x| refine(&mut x.0, bits));
+        right.iter_mut().for_each(|x| refine(&mut x.0, bits));
     }
 }
 
@@ -511,6 +580,22 @@ pub(crate) fn exact_ellipses(a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
 
 /// The filter for an ellipse and a segment.
 pub(crate) fn filter_segment(e: &Ellipse, s: &Segment) -> Option<SegmentIntersection> {
+    let source = [Curve::Ellipse(*e), Curve::Segment(*s)];
+    match normalised(source) {
+        Some((k, [Curve::Ellipse(se), Curve::Segment(ss)])) => {
+            filter_on_segment(&se, &ss, source, k)
+        }
+        _ => filter_on_segment(e, s, source, 0),
+    }
+}
+
+/// The filter on an ellipse and a segment scaled by 2^k from `source`.
+fn filter_on_segment(
+    e: &Ellipse,
+    s: &Segment,
+    source: [Curve; 2],
+    k: i32,
+) -> Option<SegmentIntersection> {
     let [r0, r1, r2] = ellipse_on_line::<Fe>(s, e);
     let disc = r1.square().sub(&Fe::exact(4.0).mul(&r0).mul(&r2));
     match disc.sign()? {
@@ -532,7 +617,7 @@ pub(crate) fn filter_segment(e: &Ellipse, s: &Segment) -> Option<SegmentIntersec
     }
     .mul(&Fe::exact(-0.5));
     let roots = [q.div(&r2)?, r0.div(&q)?];
-    let (ce, cs) = (Curve::Ellipse(*e), Curve::Segment(*s));
+    let [ce, cs] = source;
     let mut out = Vec::new();
     for root in roots {
         let (lo, hi) = ((root.v - root.e).next_down(), (root.v + root.e).next_up());
@@ -546,7 +631,7 @@ pub(crate) fn filter_segment(e: &Ellipse, s: &Segment) -> Option<SegmentIntersec
         let f = [0, 1].map(|k| Fe::exact(s.end()[k]).sub(&a[k]));
         let p = [a[0].add(&f[0].mul(&root)), a[1].add(&f[1].mul(&root))];
         let ke = key_from_point(e, &p)?;
-        let (point, point_error) = fe_point(&p);
+        let (point, point_error) = unscaled(fe_point(&p), k);
         out.push((
             (lo, hi, root.v),
             IntersectionPoint {
@@ -631,7 +716,7 @@ pub enum Side {
     Outside,
 }
 
-fn side_from_sign(of: &Curve, s: i8) -> Side {
+pub(crate) fn side_from_sign(of: &Curve, s: i8) -> Side {
     let inside_sign = if matches!(of, Curve::Ellipse(_)) {
         -1
     } else {
@@ -645,14 +730,20 @@ fn side_from_sign(of: &Curve, s: i8) -> Side {
 }
 
 /// A sample point in homogeneous coordinates, in the cheaper [`Ab`] arithmetic when its inputs
-/// allow, else in [`Fe`].
+/// allow, else in [`Fe`], computed on its curve scaled by 2^`scale` (see [`normalised`]).
 #[derive(Debug, Clone, Copy)]
-pub(crate) enum FilterPoint {
+pub(crate) struct FilterPoint {
+    at: PointIn,
+    scale: i32,
+}
+
+#[derive(Debug, Clone, Copy)]
+enum PointIn {
     Ab([Ab; 2], Ab),
     Fe([Fe; 2], Fe),
 }
 
-fn sample_in<R: Ring>(on: &Curve, at: &Sample) -> Option<([R; 2], R)> {
+pub(crate) fn sample_in<R: Ring>(on: &Curve, at: &Sample) -> Option<([R; 2], R)> {
     Some(match (on, at) {
         (_, Sample::Exact(_)) | (Curve::Segment(_), Sample::Infinity) => return None,
         (Curve::Ellipse(e), Sample::Infinity) => {
@@ -676,17 +767,26 @@ fn sample_in<R: Ring>(on: &Curve, at: &Sample) -> Option<([R; 2], R)> {
     })
 }
 
-/// The point of `on` at sample `at`, when the filter can use it.
+/// The point of `on` at sample `at`, when the filter can use it. A curve whose coordinates do not
+/// suit [`Ab`] is first scaled to unit size when that is exact: a side does not change when both
+/// curves are scaled by the same power of two.
 pub(crate) fn sample_fe(on: &Curve, at: &Sample) -> Option<FilterPoint> {
     let key_ok = match at {
         Sample::Key(k) => ab_range(*k) && ab_range(if k.abs() > 1.0 { 2.0 - k.abs() } else { *k }),
         _ => true,
     };
-    if key_ok && curve_in_ab_range(on) {
-        sample_in::<Ab>(on, at).map(|(x, w)| FilterPoint::Ab(x, w))
+    let (scale, on) = match normalised([*on]) {
+        Some((k, [scaled])) => (k, scaled),
+        None => (0, *on),
+    };
+    let at = if key_ok && curve_in_ab_range(&on) {
+        let (x, w) = sample_in::<Ab>(&on, at)?;
+        PointIn::Ab(x, w)
     } else {
-        sample_in::<Fe>(on, at).map(|(x, w)| FilterPoint::Fe(x, w))
-    }
+        let (x, w) = sample_in::<Fe>(&on, at)?;
+        PointIn::Fe(x, w)
+    };
+    Some(FilterPoint { at, scale })
 }
 
 /// The side of `of` at a prepared sample point, by the filter: the implicit (or line) form of
@@ -699,15 +799,22 @@ pub(crate) fn side_filter(point: &FilterPoint, of: &Curve) -> Option<Side> {
             Curve::Segment(s) => polys::line_h(s, x, w),
         }
     }
-    let value = match point {
-        FilterPoint::Ab(x, w) if curve_in_ab_range(of) => form(x, w, of).to_fe(SIDE_DEPTH),
+    let scaled;
+    let of = if point.scale == 0 {
+        of
+    } else {
+        scaled = of.scaled(point.scale)?;
+        &scaled
+    };
+    let value = match &point.at {
+        PointIn::Ab(x, w) if curve_in_ab_range(of) => form(x, w, of).to_fe(SIDE_DEPTH),
         // The point alone has at most 5 operations on any path.
-        FilterPoint::Ab(x, w) => form(
+        PointIn::Ab(x, w) => form(
             &x.map(|c| c.to_fe(SAMPLE_DEPTH)),
             &w.to_fe(SAMPLE_DEPTH),
             of,
         ),
-        FilterPoint::Fe(x, w) => form(x, w, of),
+        PointIn::Fe(x, w) => form(x, w, of),
     };
     value.sign().map(|s| side_from_sign(of, s))
 }
@@ -731,8 +838,16 @@ pub(crate) fn side_exact(on: &Curve, at: &Sample, of: &Curve) -> Side {
     side_from_sign(of, s)
 }
 
-/// Sign of G or L at a point, by the filter.
+/// Sign of G or L at a point, by the filter (on the point and curve scaled together to unit
+/// size when that is exact).
 pub(crate) fn point_side_filter(p: [f64; 2], of: &Curve) -> Option<Side> {
+    let in_range = curve_in_ab_range(of) && p.iter().all(|&v| ab_range(v));
+    let scaled = (!in_range)
+        .then(|| normalising_exponent(of.entries().chain(p)))
+        .flatten()
+        .and_then(|k| Some((scale_exact(p, k)?, of.scaled(k)?)));
+    let (p, of) = scaled.unwrap_or((p, *of));
+    let of = &of;
     let q = p.map(Fe::exact);
     let v = match of {
         Curve::Ellipse(e) => implicit::<Fe>(e, &q),

@@ -20,76 +20,36 @@
 // `!(x > 0.0)` is deliberate throughout the kernel: a NaN must fail every certification test.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+mod algebraic;
+#[cfg(test)]
+mod audit;
+mod counters;
 pub mod curve;
 mod exact;
 mod fe;
+mod float;
 mod intersect;
+mod orient;
 mod param;
 mod polys;
 mod quartic;
 mod ring;
+mod traits;
 
+pub use counters::{Counters, Path, Predicate};
 pub use curve::{Curve, CurveError, Ellipse, Segment};
+pub use float::FloatKernel;
 pub use intersect::{
     EllipseIntersection, EllipseRelation, IntersectionPoint, Sample, SegmentIntersection, Side,
 };
+pub use orient::orient2d;
 pub use param::{Param, angle_to_key, key_to_angle};
+pub use traits::ConicKernel;
 
+use counters::AtomicCounters;
 use param::ExactParam;
 use rug::Rational;
-use std::cell::Cell;
 use std::cmp::Ordering;
-
-/// How often each predicate and construction was decided by the floating-point filter and how
-/// often the exact path was needed.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
-pub struct Counters {
-    /// Ellipse pairs intersected by the filter.
-    pub pair_filter: u64,
-    /// Ellipse pairs that needed the exact path.
-    pub pair_exact: u64,
-    /// Ellipse–segment pairs intersected by the filter.
-    pub segment_filter: u64,
-    /// Ellipse–segment pairs that needed the exact path.
-    pub segment_exact: u64,
-    /// Parameter comparisons decided by the filter.
-    pub compare_filter: u64,
-    /// Parameter comparisons that needed the exact path.
-    pub compare_exact: u64,
-    /// Side tests decided by the filter.
-    pub side_filter: u64,
-    /// Side tests that needed the exact path.
-    pub side_exact: u64,
-}
-
-impl Counters {
-    /// What was counted since `earlier` (a snapshot of the same kernel).
-    pub fn since(&self, earlier: &Counters) -> Counters {
-        Counters {
-            pair_filter: self.pair_filter - earlier.pair_filter,
-            pair_exact: self.pair_exact - earlier.pair_exact,
-            segment_filter: self.segment_filter - earlier.segment_filter,
-            segment_exact: self.segment_exact - earlier.segment_exact,
-            compare_filter: self.compare_filter - earlier.compare_filter,
-            compare_exact: self.compare_exact - earlier.compare_exact,
-            side_filter: self.side_filter - earlier.side_filter,
-            side_exact: self.side_exact - earlier.side_exact,
-        }
-    }
-}
-
-#[derive(Debug, Default)]
-struct CounterCells {
-    pair: [Cell<u64>; 2],
-    segment: [Cell<u64>; 2],
-    compare: [Cell<u64>; 2],
-    side: [Cell<u64>; 2],
-}
-
-fn bump(cells: &[Cell<u64>; 2], exact: bool) {
-    let c = &cells[exact as usize];
-    c.set(c.get() + 1);
-}
 
 /// A sample point of a curve prepared for repeated side tests ([`Kernel::side_at`]).
 #[derive(Debug, Clone)]
@@ -99,13 +59,27 @@ pub struct SamplePoint {
     fe: Option<intersect::FilterPoint>,
 }
 
-/// The kernel: predicates and constructions on ellipses and segments, with counters. One per
-/// thread; cheap to create.
+/// The certified kernel: predicates and constructions on ellipses and segments, each decided
+/// exactly, with counters. `Sync`: one kernel can serve several threads.
 #[derive(Debug, Default)]
 pub struct Kernel {
-    counters: CounterCells,
+    counters: AtomicCounters,
     /// Force every call down the exact path (for tests that compare the two paths).
     exact_only: bool,
+}
+
+const _: () = {
+    const fn shareable<T: Send + Sync>() {}
+    shareable::<Kernel>();
+    shareable::<FloatKernel>();
+};
+
+/// Panics unless a key sample is a finite number: the contract of every method taking a
+/// [`Sample`] (the kernel's own samples always satisfy it).
+fn check_sample(at: &Sample) {
+    if let Sample::Key(k) = at {
+        assert!(k.is_finite(), "a sample key must be finite, got {k}");
+    }
 }
 
 impl Kernel {
@@ -125,57 +99,58 @@ impl Kernel {
 
     /// The counters so far.
     pub fn counters(&self) -> Counters {
-        let c = &self.counters;
-        Counters {
-            pair_filter: c.pair[0].get(),
-            pair_exact: c.pair[1].get(),
-            segment_filter: c.segment[0].get(),
-            segment_exact: c.segment[1].get(),
-            compare_filter: c.compare[0].get(),
-            compare_exact: c.compare[1].get(),
-            side_filter: c.side[0].get(),
-            side_exact: c.side[1].get(),
-        }
+        self.counters.snapshot()
+    }
+
+    /// Decides one call of `kind`: the filter's answer when it certifies one (never for an
+    /// exact-only kernel), else the exact answer; counts the path taken.
+    fn decide<T>(
+        &self,
+        kind: Predicate,
+        filter: impl FnOnce() -> Option<T>,
+        exact: impl FnOnce() -> T,
+    ) -> T {
+        let filtered = if self.exact_only { None } else { filter() };
+        let (path, value) = match filtered {
+            Some(v) => (Path::Filter, v),
+            None => (Path::Exact, exact()),
+        };
+        self.counters.bump(kind, path);
+        value
     }
 
     /// The relation and common points of two ellipses, in increasing order along `a`.
     pub fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
-        if !self.exact_only {
-            if let Some(x) = intersect::filter_ellipses(a, b) {
-                bump(&self.counters.pair, false);
-                return x;
-            }
-        }
-        bump(&self.counters.pair, true);
-        intersect::exact_ellipses(a, b)
+        self.decide(
+            Predicate::Pair,
+            || intersect::filter_ellipses(a, b),
+            || intersect::exact_ellipses(a, b),
+        )
     }
 
     /// The common points of an ellipse and a segment (its end points included), in increasing
     /// order along the segment.
     pub fn intersect_segment(&self, e: &Ellipse, s: &Segment) -> SegmentIntersection {
-        if !self.exact_only {
-            if let Some(x) = intersect::filter_segment(e, s) {
-                bump(&self.counters.segment, false);
-                return x;
-            }
-        }
-        bump(&self.counters.segment, true);
-        intersect::exact_segment(e, s)
+        self.decide(
+            Predicate::Segment,
+            || intersect::filter_segment(e, s),
+            || intersect::exact_segment(e, s),
+        )
     }
 
     /// Exact order of two parameters of the same curve (`Equal` means the same point).
     pub fn compare(&self, a: &Param, b: &Param) -> Ordering {
-        if !self.exact_only {
-            if let Some(o) = a.cmp_filter(b) {
-                bump(&self.counters.compare, false);
-                return o;
-            }
-        }
-        bump(&self.counters.compare, true);
-        a.exact_value().cmp(&b.exact_value())
+        self.decide(
+            Predicate::Compare,
+            || a.cmp_filter(b),
+            || a.exact_value().cmp(&b.exact_value()),
+        )
     }
 
     /// A parameter strictly between `a < b` (same curve, in key order).
+    ///
+    /// # Panics
+    /// If `a < b` does not hold (checked exactly when the enclosures overlap).
     pub fn sample_between(&self, a: &Param, b: &Param) -> Sample {
         let (_, ahi) = a.enclosure();
         let (blo, _) = b.enclosure();
@@ -186,19 +161,22 @@ impl Kernel {
             }
         }
         let (x, y) = (a.exact_value(), b.exact_value());
+        assert!(x.cmp(&y).is_lt(), "sample_between needs a < b");
         match (&*x, &*y) {
             (ExactParam::Finite(r), ExactParam::Infinity) => {
-                Sample::Exact(Rational::from(&r.hi + 1u32))
+                Sample::Exact(Rational::from(r.hi() + 1u32))
             }
             (ExactParam::Finite(r), ExactParam::Finite(s)) => {
                 let (mut r, mut s) = (r.clone(), s.clone());
-                while r.hi >= s.lo {
-                    r.bisect();
-                    s.bisect();
+                let mut bits = 60;
+                while r.hi() >= s.lo() {
+                    bits *= 2;
+                    r.refine_bits(bits);
+                    s.refine_bits(bits);
                 }
-                Sample::Exact(Rational::from(&r.hi + &s.lo) / 2u32)
+                Sample::Exact(Rational::from(r.hi() + s.lo()) / 2u32)
             }
-            _ => unreachable!("sample_between needs a < b"),
+            (ExactParam::Infinity, _) => unreachable!("checked: a < b"),
         }
     }
 
@@ -217,18 +195,25 @@ impl Kernel {
             return Sample::Key(m);
         }
         match &*first.exact_value() {
-            ExactParam::Finite(r) => Sample::Exact(Rational::from(&r.lo - 1u32)),
+            ExactParam::Finite(r) => Sample::Exact(Rational::from(r.lo() - 1u32)),
             ExactParam::Infinity => unreachable!(),
         }
     }
 
     /// Which side of `of` the point of `on` at parameter `at` lies on.
+    ///
+    /// # Panics
+    /// If `at` is a key that is not finite.
     pub fn side(&self, on: &Curve, at: &Sample, of: &Curve) -> Side {
         self.side_at(&self.sample_point(on, at), of)
     }
 
     /// The point of `on` at `at`, prepared once for side tests against several curves.
+    ///
+    /// # Panics
+    /// If `at` is a key that is not finite.
     pub fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
+        check_sample(at);
         let fe = if self.exact_only {
             None
         } else {
@@ -243,25 +228,32 @@ impl Kernel {
 
     /// Which side of `of` a prepared sample point lies on.
     pub fn side_at(&self, p: &SamplePoint, of: &Curve) -> Side {
-        if let Some(s) = p.fe.as_ref().and_then(|x| intersect::side_filter(x, of)) {
-            bump(&self.counters.side, false);
-            return s;
-        }
-        bump(&self.counters.side, true);
-        intersect::side_exact(&p.on, &p.at, of)
+        self.decide(
+            Predicate::Side,
+            || p.fe.as_ref().and_then(|x| intersect::side_filter(x, of)),
+            || intersect::side_exact(&p.on, &p.at, of),
+        )
     }
 
     /// Which side of `of` the point `p` (exact coordinates) lies on: inside, on or outside an
-    /// ellipse; left of, on or right of a segment's line.
-    pub fn point_side(&self, p: [f64; 2], of: &Curve) -> Side {
-        if !self.exact_only {
-            if let Some(s) = intersect::point_side_filter(p, of) {
-                bump(&self.counters.side, false);
-                return s;
-            }
+    /// ellipse; left of, on or right of a segment's line. An error if `p` is not finite.
+    ///
+    /// ```
+    /// use ptzcov::kernel::{Curve, CurveError, Ellipse, Kernel, Side};
+    /// let c = Curve::Ellipse(Ellipse::from_axes([0.0, 0.0], 2.0, 1.0, 0.0).unwrap());
+    /// let k = Kernel::new();
+    /// assert_eq!(k.point_side([2.0, 0.0], &c), Ok(Side::On));
+    /// assert_eq!(k.point_side([f64::NAN, 0.0], &c), Err(CurveError::NonFinite));
+    /// ```
+    pub fn point_side(&self, p: [f64; 2], of: &Curve) -> Result<Side, CurveError> {
+        if !p.iter().all(|v| v.is_finite()) {
+            return Err(CurveError::NonFinite);
         }
-        bump(&self.counters.side, true);
-        intersect::point_side_exact(p, of)
+        Ok(self.decide(
+            Predicate::Side,
+            || intersect::point_side_filter(p, of),
+            || intersect::point_side_exact(p, of),
+        ))
     }
 
     /// The point of `on` at a sample parameter, in floating point.
@@ -274,5 +266,38 @@ impl Kernel {
             (Curve::Segment(s), Sample::Exact(x)) => s.point(x.to_f64()),
             (Curve::Segment(s), Sample::Infinity) => s.point(1.0),
         }
+    }
+}
+
+impl ConicKernel for Kernel {
+    fn name(&self) -> &'static str {
+        "certified"
+    }
+    fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
+        Kernel::intersect_ellipses(self, a, b)
+    }
+    fn intersect_segment(&self, e: &Ellipse, s: &Segment) -> SegmentIntersection {
+        Kernel::intersect_segment(self, e, s)
+    }
+    fn compare(&self, a: &Param, b: &Param) -> Ordering {
+        Kernel::compare(self, a, b)
+    }
+    fn sample_between(&self, a: &Param, b: &Param) -> Sample {
+        Kernel::sample_between(self, a, b)
+    }
+    fn sample_wrapping(&self, first: &Param, last: &Param) -> Sample {
+        Kernel::sample_wrapping(self, first, last)
+    }
+    fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
+        Kernel::sample_point(self, on, at)
+    }
+    fn side_at(&self, p: &SamplePoint, of: &Curve) -> Side {
+        Kernel::side_at(self, p, of)
+    }
+    fn point_side(&self, p: [f64; 2], of: &Curve) -> Result<Side, CurveError> {
+        Kernel::point_side(self, p, of)
+    }
+    fn counters(&self) -> Counters {
+        Kernel::counters(self)
     }
 }

@@ -9,8 +9,9 @@
 //! on demand, its exact value: the unique root of the square-free pair polynomial in the
 //! enclosure (see proofs/intersection.md, "Parameters and their order").
 
+use super::algebraic::RealAlg;
 use super::curve::Curve;
-use super::exact::{self, RealAlg};
+use super::exact::{self, ZPoly};
 use super::polys::pair_poly;
 use rug::Rational;
 use std::cmp::Ordering;
@@ -175,11 +176,14 @@ impl Param {
             ExactParam::Infinity => (2.0, 2.0),
             ExactParam::Finite(r) => {
                 let mut r = r.clone();
-                r.refine_to(&exact::relative_width(&r.midpoint()));
+                r.refine_bits(60);
                 if on_ellipse {
-                    (key_of_rational(&r.lo, false), key_of_rational(&r.hi, true))
+                    (
+                        key_of_rational(r.lo(), false),
+                        key_of_rational(r.hi(), true),
+                    )
                 } else {
-                    (rational_to_f64_down(&r.lo), rational_to_f64_up(&r.hi))
+                    (rational_to_f64_down(r.lo()), rational_to_f64_up(r.hi()))
                 }
             }
         };
@@ -193,6 +197,15 @@ impl Param {
             on_ellipse,
             source: None,
             exact,
+        }
+    }
+
+    /// A parameter known only by an `f64` key (the plain floating-point kernel's); read exactly,
+    /// it is the point that key names.
+    pub(crate) fn approximate(key: f64, on_ellipse: bool) -> Param {
+        Param {
+            on_ellipse,
+            ..Param::segment_point(key)
         }
     }
 
@@ -258,8 +271,12 @@ impl Param {
         self.exact
             .get_or_init(|| {
                 let Some(src) = self.source else {
-                    // A dyadic parameter whose exact value was not built yet.
-                    let x = Rational::from_f64(self.lo).expect("finite");
+                    // An exact key whose value was not built yet.
+                    let x = if self.on_ellipse {
+                        key_to_param(self.lo)
+                    } else {
+                        Rational::from_f64(self.lo).expect("finite")
+                    };
                     return Arc::new(ExactParam::Finite(RealAlg::rational(x)));
                 };
                 let poly = exact::trim(
@@ -267,7 +284,7 @@ impl Param {
                         .as_slice()
                         .to_vec(),
                 );
-                let sqf = Arc::new(exact::squarefree_part(&poly));
+                let sqf = Arc::new(ZPoly::primitive(&exact::squarefree_part(&poly)));
                 let (lo, hi) = if self.on_ellipse {
                     (key_to_param(self.lo), key_to_param(self.hi))
                 } else {

@@ -85,7 +85,7 @@ pub(crate) struct Isolated {
 }
 
 /// Largest real root of the monic cubic x³ + a x² + b x + c.
-fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
+pub(crate) fn cubic_largest_root(a: f64, b: f64, c: f64) -> f64 {
     let p = b - a * a / 3.0;
     let q = 2.0 * a * a * a / 27.0 - a * b / 3.0 + c;
     let disc = 0.25 * q * q + p * p * p / 27.0;
@@ -207,6 +207,31 @@ fn polish_real(c: &[f64; 5], mut x: f64) -> f64 {
     x
 }
 
+/// Ferrari's roots of c4 t⁴ + … + c0 (c4 ≠ 0), those real up to noise (|Im| ≤ 10⁻⁷·max(1, |z|))
+/// snapped onto the axis and Newton-polished in real arithmetic.
+fn snapped_roots(v: &[f64; 5]) -> [C; 4] {
+    approximate_roots(*v).map(|w| {
+        if w.im.abs() <= 1e-7 * w.abs().max(1.0) {
+            C::real(polish_real(v, w.re))
+        } else {
+            w
+        }
+    })
+}
+
+/// The real roots of a quartic with `f64` coefficients (c4 ≠ 0), with no error bound: the
+/// snapped roots of [`certified_real_roots`]'s first step, increasing. For the plain
+/// floating-point kernel.
+pub(crate) fn float_real_roots(v: &[f64; 5]) -> Vec<f64> {
+    let mut out: Vec<f64> = snapped_roots(v)
+        .iter()
+        .filter(|w| w.im == 0.0 && w.re.is_finite())
+        .map(|w| w.re)
+        .collect();
+    out.sort_by(f64::total_cmp);
+    out
+}
+
 /// Unit roundoff, and the relative slack applied to the final radii and separations.
 const U: f64 = 1.0 / 9_007_199_254_740_992.0;
 const SLACK: f64 = 1.0 / 1_099_511_627_776.0; // 2^-40
@@ -220,15 +245,8 @@ pub(crate) fn certified_real_roots(c: &[Fe; 5]) -> Option<Roots> {
         return None;
     }
     let v = c.map(|x| x.v);
-    let mut z = approximate_roots(v);
-    // Snap roots that are real up to noise onto the axis; polish each real root and one root of
-    // each conjugate pair, whose partner is set to its conjugate.
-    let scale = |w: C| 1.0f64.max(w.abs());
-    for w in z.iter_mut() {
-        if w.im.abs() <= 1e-7 * scale(*w) {
-            *w = C::real(polish_real(&v, w.re));
-        }
-    }
+    let mut z = snapped_roots(&v);
+    // Polish one root of each conjugate pair, whose partner is set to its conjugate.
     let (mut upper, mut lower) = ([usize::MAX; 4], [usize::MAX; 4]);
     let (mut n_upper, mut n_lower) = (0, 0);
     for (k, w) in z.iter().enumerate() {

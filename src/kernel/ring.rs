@@ -41,3 +41,22 @@ impl Ring for Rational {
         Rational::from(self * 2u32)
     }
 }
+
+/// Plain floating point, for the [`FloatKernel`](super::FloatKernel): no error bound.
+impl Ring for f64 {
+    fn from_f64(v: f64) -> Self {
+        v
+    }
+    fn add(&self, o: &Self) -> Self {
+        self + o
+    }
+    fn sub(&self, o: &Self) -> Self {
+        self - o
+    }
+    fn mul(&self, o: &Self) -> Self {
+        self * o
+    }
+    fn double(&self) -> Self {
+        2.0 * self
+    }
+}
