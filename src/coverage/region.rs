@@ -1,8 +1,10 @@
 //! The region of interest Ω: a compact convex polygon (section II). Validation decides every
-//! property exactly with `robust`'s orientation predicate.
+//! property exactly for all finite coordinates with the kernel's [`orient2d`], in O(n log n);
+//! the area is an `f64` or the region is rejected.
 
-use crate::kernel::Segment;
-use robust::{Coord, orient2d};
+use crate::kernel::{Segment, orient2d};
+use rug::Rational;
+use std::cmp::Ordering;
 use std::fmt;
 
 /// Why a vertex list is not a valid Ω.
@@ -30,6 +32,14 @@ pub enum RegionError {
     },
     /// The polygon turns the other way at vertex `index`.
     NotConvex(usize),
+    /// The polygon turns the same way at every vertex but winds more than once around its
+    /// interior (the count given).
+    Winding(usize),
+    /// The area is not a positive normal `f64`: about 10^`log10`.
+    AreaOutOfRange {
+        /// The decimal exponent of the exact area.
+        log10: i64,
+    },
 }
 
 impl fmt::Display for RegionError {
@@ -48,6 +58,14 @@ impl fmt::Display for RegionError {
                 "edges {first} and {second} intersect: the polygon is self-intersecting"
             ),
             RegionError::NotConvex(i) => write!(f, "the polygon is not convex at vertex {i}"),
+            RegionError::Winding(k) => write!(
+                f,
+                "the polygon winds {k} times around its interior: it is self-intersecting"
+            ),
+            RegionError::AreaOutOfRange { log10 } => write!(
+                f,
+                "its area, about 1e{log10}, is outside the range of a double (1e-308 to 1e308)"
+            ),
         }
     }
 }
@@ -65,40 +83,171 @@ impl std::error::Error for RegionError {}
 #[derive(Debug, Clone, PartialEq)]
 pub struct Region {
     vertices: Vec<[f64; 2]>,
+    area: f64,
 }
 
-fn coord(p: [f64; 2]) -> Coord<f64> {
-    Coord { x: p[0], y: p[1] }
+/// The exact orientation of (a, b, c) (the coordinates are validated finite).
+fn orient(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Ordering {
+    orient2d(a, b, c).expect("validated finite coordinates")
 }
 
-/// Exact sign of the orientation of (a, b, c): > 0 counter-clockwise.
-fn orient(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> f64 {
-    orient2d(coord(a), coord(b), coord(c))
+/// Lexicographic order of points (x, then y), with −0 equal to 0.
+fn lex(p: [f64; 2], q: [f64; 2]) -> Ordering {
+    (p[0] + 0.0, p[1] + 0.0)
+        .partial_cmp(&(q[0] + 0.0, q[1] + 0.0))
+        .expect("finite coordinates")
 }
 
 /// Whether closed segments ab and cd share a point (exact).
 fn segments_meet(a: [f64; 2], b: [f64; 2], c: [f64; 2], d: [f64; 2]) -> bool {
     let (o1, o2) = (orient(a, b, c), orient(a, b, d));
     let (o3, o4) = (orient(c, d, a), orient(c, d, b));
+    // On the line through p and q, r lies between them.
     let within = |p: [f64; 2], q: [f64; 2], r: [f64; 2]| {
-        r[0] >= p[0].min(q[0])
-            && r[0] <= p[0].max(q[0])
-            && r[1] >= p[1].min(q[1])
-            && r[1] <= p[1].max(q[1])
+        let (lo, hi) = if lex(p, q).is_le() { (p, q) } else { (q, p) };
+        lex(lo, r).is_le() && lex(r, hi).is_le()
     };
-    if o1 * o2 < 0.0 && o3 * o4 < 0.0 {
+    if o1 != o2
+        && o1 != Ordering::Equal
+        && o2 != Ordering::Equal
+        && o3 != o4
+        && o3.is_ne()
+        && o4.is_ne()
+    {
         return true;
     }
-    (o1 == 0.0 && within(a, b, c))
-        || (o2 == 0.0 && within(a, b, d))
-        || (o3 == 0.0 && within(c, d, a))
-        || (o4 == 0.0 && within(c, d, b))
+    (o1.is_eq() && within(a, b, c))
+        || (o2.is_eq() && within(a, b, d))
+        || (o3.is_eq() && within(c, d, a))
+        || (o4.is_eq() && within(c, d, b))
+}
+
+/// The first repeated vertex `(first, second)`: the smallest `second` equal to an earlier
+/// vertex, with the earliest such `first`. O(n log n).
+fn first_repeat(v: &[[f64; 2]]) -> Option<(usize, usize)> {
+    let mut order: Vec<usize> = (0..v.len()).collect();
+    order.sort_by(|&i, &j| lex(v[i], v[j]).then(i.cmp(&j)));
+    order
+        .windows(2)
+        .filter(|w| lex(v[w[0]], v[w[1]]).is_eq())
+        .map(|w| w[1])
+        .min()
+        .map(|second| {
+            let first = (0..second)
+                .find(|&i| lex(v[i], v[second]).is_eq())
+                .expect("an earlier equal vertex");
+            (first, second)
+        })
+}
+
+/// How many times the edge directions wind around, for a polygon turning one way at every
+/// vertex with no edge folding back: the number of edges whose direction passes from the lower
+/// half-plane of directions [π, 2π) into the upper one [0, π) (each turn is less than π).
+fn winding(v: &[[f64; 2]]) -> usize {
+    let n = v.len();
+    let upper = |k: usize| {
+        let (p, q) = (v[k], v[(k + 1) % n]);
+        q[1] > p[1] || (q[1] == p[1] && q[0] > p[0])
+    };
+    (0..n).filter(|&k| !upper(k) && upper((k + 1) % n)).count()
+}
+
+/// A pair of non-adjacent edges that share a point, found by a Shamos–Hoey sweep in
+/// lexicographic order: O(n log n + n·s) for at most s edges over one point of the sweep. Every
+/// reported pair is checked exactly.
+fn crossing_edges(v: &[[f64; 2]]) -> Option<(usize, usize)> {
+    let n = v.len();
+    let ends = |k: usize| {
+        let (p, q) = (v[k], v[(k + 1) % n]);
+        if lex(p, q).is_le() { (p, q) } else { (q, p) }
+    };
+    let adjacent = |i: usize, j: usize| (i + 1) % n == j || (j + 1) % n == i;
+    let meet = |i: usize, j: usize| {
+        let ((a, b), (c, d)) = (ends(i), ends(j));
+        !adjacent(i, j) && segments_meet(a, b, c, d)
+    };
+    let found = |i: usize, j: usize| Some((i.min(j), i.max(j)));
+    // Insertions (false) before removals (true) at the same point.
+    let mut events: Vec<(usize, bool)> = (0..n).flat_map(|k| [(k, false), (k, true)]).collect();
+    let at = |&(k, remove): &(usize, bool)| if remove { ends(k).1 } else { ends(k).0 };
+    events.sort_by(|x, y| lex(at(x), at(y)).then(x.1.cmp(&y.1)));
+    // Whether edge t lies below the left end of edge k (or, through it, below k's right end).
+    let below = |t: usize, k: usize| {
+        let ((a, b), (l, r)) = (ends(t), ends(k));
+        match orient(a, b, l) {
+            Ordering::Equal => orient(a, b, r).is_gt(),
+            o => o.is_gt(),
+        }
+    };
+    let mut status: Vec<usize> = Vec::new();
+    for (k, remove) in events {
+        if remove {
+            let pos = status.iter().position(|&t| t == k)?;
+            status.remove(pos);
+            if pos > 0 && pos < status.len() && meet(status[pos - 1], status[pos]) {
+                return found(status[pos - 1], status[pos]);
+            }
+        } else {
+            let pos = status.partition_point(|&t| below(t, k));
+            for nb in [pos.checked_sub(1), Some(pos).filter(|&p| p < status.len())] {
+                if let Some(t) = nb.map(|p| status[p]).filter(|&t| meet(t, k)) {
+                    return found(t, k);
+                }
+            }
+            status.insert(pos, k);
+        }
+    }
+    None
+}
+
+/// The area of the convex counter-clockwise polygon `v`, as a triangle fan from its first
+/// vertex (every term is non-negative, so nothing cancels, and the local frame keeps far-off
+/// coordinates accurate); in exact rationals when floating point overflows or underflows.
+fn area(v: &[[f64; 2]]) -> Result<f64, RegionError> {
+    let o = v[0];
+    let fan: f64 = v[1..]
+        .windows(2)
+        .map(|w| {
+            let (p, q) = (
+                [w[0][0] - o[0], w[0][1] - o[1]],
+                [w[1][0] - o[0], w[1][1] - o[1]],
+            );
+            p[0] * q[1] - p[1] * q[0]
+        })
+        .sum::<f64>()
+        * 0.5;
+    // Far from overflow and underflow, every rounding is relative.
+    if fan.is_finite() && fan > 1e-290 {
+        return Ok(fan);
+    }
+    let q = |x: f64| Rational::from_f64(x).expect("validated finite");
+    let (ox, oy) = (q(o[0]), q(o[1]));
+    let exact: Rational = v[1..]
+        .windows(2)
+        .map(|w| {
+            let (px, py) = (q(w[0][0]) - &ox, q(w[0][1]) - &oy);
+            let (qx, qy) = (q(w[1][0]) - &ox, q(w[1][1]) - &oy);
+            px * qy - py * qx
+        })
+        .sum::<Rational>()
+        / 2u32;
+    let value = exact.to_f64();
+    if (f64::MIN_POSITIVE..=f64::MAX).contains(&value) {
+        Ok(value)
+    } else {
+        let bits =
+            exact.numer().significant_bits() as f64 - exact.denom().significant_bits() as f64;
+        Err(RegionError::AreaOutOfRange {
+            log10: (bits * std::f64::consts::LOG10_2).round() as i64,
+        })
+    }
 }
 
 impl Region {
     /// Validates a vertex list (either orientation) as a simple convex polygon with at least three
     /// non-collinear vertices. Repeated vertices, self-intersection and non-convexity are errors;
-    /// a vertex lying on the segment between its neighbours is dropped (Ω is unchanged).
+    /// a vertex lying on the segment between its neighbours is dropped (Ω is unchanged). The area
+    /// must be a positive normal `f64`. Every decision is exact; O(n log n).
     pub fn new(vertices: Vec<[f64; 2]>) -> Result<Self, RegionError> {
         let n = vertices.len();
         if n < 3 {
@@ -110,73 +259,53 @@ impl Region {
         {
             return Err(RegionError::NonFinite(i));
         }
-        for j in 0..n {
-            if let Some(i) = (0..j).find(|&i| vertices[i] == vertices[j]) {
-                return Err(RegionError::Repeated {
-                    first: i,
-                    second: j,
-                });
-            }
+        if let Some((first, second)) = first_repeat(&vertices) {
+            return Err(RegionError::Repeated { first, second });
         }
-        let turn = |i: usize| {
-            orient(
-                vertices[(i + n - 1) % n],
-                vertices[i],
-                vertices[(i + 1) % n],
-            )
-        };
-        let turns: Vec<f64> = (0..n).map(turn).collect();
-        if turns.iter().all(|&t| t == 0.0) {
+        let (prev, next) = (
+            |i: usize| vertices[(i + n - 1) % n],
+            |i: usize| vertices[(i + 1) % n],
+        );
+        let turns: Vec<Ordering> = (0..n)
+            .map(|i| orient(prev(i), vertices[i], next(i)))
+            .collect();
+        let Some(&sign) = turns.iter().find(|t| t.is_ne()) else {
             return Err(RegionError::Collinear);
-        }
-        for i in 0..n {
-            for j in i + 1..n {
-                let adjacent = j == i + 1 || (i == 0 && j == n - 1);
-                if adjacent {
-                    continue;
-                }
-                let (a, b) = (vertices[i], vertices[(i + 1) % n]);
-                let (c, d) = (vertices[j], vertices[(j + 1) % n]);
-                if segments_meet(a, b, c, d) {
-                    return Err(RegionError::SelfIntersecting {
-                        first: i,
-                        second: j,
-                    });
-                }
+        };
+        // Collinear neighbours on the same side of a vertex: the edges fold back onto each other.
+        let fold = (0..n).find(|&i| {
+            let (a, b, c) = (prev(i), vertices[i], next(i));
+            turns[i].is_eq() && lex(a, b) == lex(c, b)
+        });
+        let bent = turns.iter().position(|&t| t.is_ne() && t != sign);
+        let convex = fold.is_none() && bent.is_none() && winding(&vertices) == 1;
+        if !convex {
+            if let Some((first, second)) = crossing_edges(&vertices) {
+                return Err(RegionError::SelfIntersecting { first, second });
             }
-        }
-        // Adjacent edges folding back onto each other also self-intersect.
-        for i in 0..n {
-            let (a, b, c) = (
-                vertices[(i + n - 1) % n],
-                vertices[i],
-                vertices[(i + 1) % n],
-            );
-            let back = (a[0] - b[0]) * (c[0] - b[0]) + (a[1] - b[1]) * (c[1] - b[1]) > 0.0;
-            if turns[i] == 0.0 && back {
+            if let Some(i) = fold {
                 return Err(RegionError::SelfIntersecting {
                     first: (i + n - 1) % n,
                     second: i,
                 });
             }
-        }
-        let sign = turns
-            .iter()
-            .copied()
-            .find(|&t| t != 0.0)
-            .unwrap_or(0.0)
-            .signum();
-        if let Some(i) = turns.iter().position(|&t| t * sign < 0.0) {
-            return Err(RegionError::NotConvex(i));
+            return Err(match bent {
+                Some(i) => RegionError::NotConvex(i),
+                None => RegionError::Winding(winding(&vertices)),
+            });
         }
         let mut kept: Vec<[f64; 2]> = (0..n)
-            .filter(|&i| turns[i] != 0.0)
+            .filter(|&i| turns[i].is_ne())
             .map(|i| vertices[i])
             .collect();
-        if sign < 0.0 {
+        if sign.is_lt() {
             kept.reverse();
         }
-        Ok(Region { vertices: kept })
+        let area = area(&kept)?;
+        Ok(Region {
+            vertices: kept,
+            area,
+        })
     }
 
     /// Vertices, counter-clockwise.
@@ -195,21 +324,17 @@ impl Region {
             .collect()
     }
 
-    /// Area by the shoelace formula.
+    /// The area |Ω| (a positive normal `f64`, checked by [`Region::new`]).
     pub fn area(&self) -> f64 {
-        let n = self.vertices.len();
-        0.5 * (0..n)
-            .map(|i| {
-                let (p, q) = (self.vertices[i], self.vertices[(i + 1) % n]);
-                p[0] * q[1] - p[1] * q[0]
-            })
-            .sum::<f64>()
+        self.area
     }
 
-    /// Whether `p` lies in the closed polygon (exact).
+    /// Whether `p` lies in the closed polygon, exactly; `false` for a non-finite point. O(n).
     pub fn contains(&self, p: [f64; 2]) -> bool {
         let n = self.vertices.len();
-        (0..n).all(|i| orient(self.vertices[i], self.vertices[(i + 1) % n], p) >= 0.0)
+        (0..n).all(|i| {
+            orient2d(self.vertices[i], self.vertices[(i + 1) % n], p).is_some_and(|o| o.is_ge())
+        })
     }
 
     /// Axis-aligned bounding box `[xmin, ymin, xmax, ymax]`.
