@@ -1,40 +1,33 @@
 //! Kernel: pair intersection on random pairs (the filtered path) and on degenerate pairs (the
-//! exact path). `cargo bench --bench kernel`.
+//! exact path), by the certified kernel and by the plain floating-point one, whose answers on
+//! the degenerate fixtures are then checked. `cargo bench --bench kernel`.
+
+#[path = "../tests/data/pairs/fixtures.rs"]
+mod pairs;
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use ptzcov::benchmark::random_pairs;
-use ptzcov::kernel::{Ellipse, Kernel};
+use ptzcov::kernel::{ConicKernel, Ellipse, FloatKernel, Kernel, Predicate};
 use std::hint::black_box;
 
-fn circle(c: [f64; 2], r: f64) -> Ellipse {
-    Ellipse::new(c, [[r, 0.0], [0.0, r]]).expect("valid")
-}
+/// The pairs of `kernel/degenerate_pair`: tangencies, osculation, identical curves, a gap of
+/// 2⁻⁵⁰ and two ellipses through one point.
+const DEGENERATE: [&str; 6] = [
+    "external_tangent_circles",
+    "internal_tangent_two_points",
+    "osculating_inside",
+    "identical_turned_axes",
+    "near_tangent_gap_2m50",
+    "through_one_point_01",
+];
 
-/// Pairs whose answers need exact arithmetic: tangencies, osculation, identical curves, a gap of
-/// 2⁻⁵⁰ and three ellipses through one point.
-fn degenerate_pairs() -> Vec<(Ellipse, Ellipse)> {
-    let e = Ellipse::new([0.0, 0.0], [[2.0, 0.0], [0.0, 1.0]]).expect("valid");
-    let turned = Ellipse::new([0.0, 0.0], [[0.0, -2.0], [1.0, 0.0]]).expect("valid");
-    let m = [[1.0, 0.25], [0.5, 0.75]];
-    let through = Ellipse::new([0.125 - m[0][0], -0.25 - m[1][0]], m).expect("valid");
-    let m2 = [[0.5, -0.5], [0.75, 1.0]];
-    let through2 = Ellipse::new([0.125 - m2[0][0], -0.25 - m2[1][0]], m2).expect("valid");
-    vec![
-        (circle([0.0, 0.0], 1.0), circle([2.0, 0.0], 1.0)),
-        (circle([0.0, 0.0], 1.0), e),
-        (circle([1.5, 0.0], 0.5), e),
-        (e, turned),
-        (
-            circle([0.0, 0.0], 1.0),
-            circle([2.0 - 2f64.powi(-50), 0.0], 1.0),
-        ),
-        (through, through2),
-    ]
-}
-
-/// Intersects `pairs` in turn, and reports how often the filter decided.
-fn bench_pairs(c: &mut Criterion, name: &str, pairs: &[(Ellipse, Ellipse)]) {
-    let k = Kernel::new();
+/// Intersects `pairs` in turn with `k`, and reports how often the filter decided.
+fn bench_pairs<K: ConicKernel + Default>(
+    c: &mut Criterion,
+    name: &str,
+    pairs: &[(Ellipse, Ellipse)],
+) {
+    let k = K::default();
     c.bench_function(name, |b| {
         let mut i = 0;
         b.iter(|| {
@@ -44,13 +37,47 @@ fn bench_pairs(c: &mut Criterion, name: &str, pairs: &[(Ellipse, Ellipse)]) {
         })
     });
     let n = k.counters();
-    eprintln!("{name}: filter {} exact {}", n.pair_filter, n.pair_exact);
+    eprintln!(
+        "{name}: filter {} exact {}",
+        n.filter(Predicate::Pair),
+        n.exact(Predicate::Pair)
+    );
 }
 
-fn pairs(c: &mut Criterion) {
-    bench_pairs(c, "kernel/random_pair", &random_pairs(1000, 7));
-    bench_pairs(c, "kernel/degenerate_pair", &degenerate_pairs());
+/// What exactness buys: the fixtures whose relation or multiplicities each kernel gets wrong.
+fn report_wrong<K: ConicKernel>(k: &K) {
+    let all = pairs::all();
+    let wrong: Vec<_> = all
+        .iter()
+        .filter(|f| {
+            let x = k.intersect_ellipses(&f.a, &f.b);
+            let mults: Vec<u8> = x.points.iter().map(|p| p.multiplicity).collect();
+            format!("{:?}", x.relation) != f.relation || mults != f.multiplicities
+        })
+        .map(|f| f.name.as_str())
+        .collect();
+    eprintln!(
+        "{} kernel wrong on {} of {} fixtures: {wrong:?}",
+        k.name(),
+        wrong.len(),
+        all.len()
+    );
 }
 
-criterion_group!(benches, pairs);
+fn kernels(c: &mut Criterion) {
+    let random = random_pairs(1000, 7);
+    let degenerate: Vec<_> = DEGENERATE
+        .iter()
+        .map(|n| pairs::named(n))
+        .map(|f| (f.a, f.b))
+        .collect();
+    bench_pairs::<Kernel>(c, "kernel/random_pair", &random);
+    bench_pairs::<Kernel>(c, "kernel/degenerate_pair", &degenerate);
+    bench_pairs::<FloatKernel>(c, "kernel/float/random_pair", &random);
+    bench_pairs::<FloatKernel>(c, "kernel/float/degenerate_pair", &degenerate);
+    report_wrong(&Kernel::new());
+    report_wrong(&FloatKernel::new());
+}
+
+criterion_group!(benches, kernels);
 criterion_main!(benches);

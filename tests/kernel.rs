@@ -2,8 +2,12 @@
 //! constructed degenerate families. proofs/intersection.md names these tests.
 
 use proptest::prelude::*;
+#[path = "data/pairs/fixtures.rs"]
+mod pairs;
+
 use ptzcov::kernel::{
-    Curve, Ellipse, EllipseIntersection, EllipseRelation, IntersectionPoint, Kernel, Segment, Side,
+    ConicKernel, Curve, Ellipse, EllipseIntersection, EllipseRelation, FloatKernel,
+    IntersectionPoint, Kernel, Predicate, Segment, Side,
 };
 use std::cmp::Ordering;
 
@@ -131,13 +135,7 @@ proptest! {
         let ab = k.intersect_ellipses(&a, &b);
         let ba = k.intersect_ellipses(&b, &a);
         prop_assert_eq!(ab.points.len(), ba.points.len());
-        let swapped = match ab.relation {
-            EllipseRelation::FirstInsideSecond => EllipseRelation::SecondInsideFirst,
-            EllipseRelation::SecondInsideFirst => EllipseRelation::FirstInsideSecond,
-            EllipseRelation::InternallyTangent { first_inside } => EllipseRelation::InternallyTangent { first_inside: !first_inside },
-            r => r,
-        };
-        prop_assert_eq!(swapped, ba.relation);
+        prop_assert_eq!(swapped(ab.relation), ba.relation);
         for p in &ab.points {
             let twin: Vec<_> = ba.points.iter().filter(|q| k.compare(&p.on_first, &q.on_second) == Ordering::Equal).collect();
             prop_assert_eq!(twin.len(), 1);
@@ -174,7 +172,7 @@ proptest! {
     fn point_side_matches_exact(a in arb_ellipse(), x in -2.0f64..2.0, y in -2.0f64..2.0) {
         let (k, ex) = (Kernel::new(), Kernel::exact_only());
         let c = Curve::Ellipse(a);
-        prop_assert_eq!(k.point_side([x, y], &c), ex.point_side([x, y], &c));
+        prop_assert_eq!(k.point_side([x, y], &c).unwrap(), ex.point_side([x, y], &c).unwrap());
     }
 
     #[test]
@@ -212,138 +210,205 @@ fn random_pairs_rarely_need_the_exact_path() {
         k.intersect_ellipses(&a, &b);
     }
     let c = k.counters();
+    let (exact, filter) = (c.exact(Predicate::Pair), c.filter(Predicate::Pair));
     assert!(
-        c.pair_exact * 100 < c.pair_filter + c.pair_exact,
-        "exact fallback on {} of 10000",
-        c.pair_exact
+        exact * 100 < filter + exact,
+        "exact fallback on {exact} of 10000"
     );
-}
-
-fn check(a: &Ellipse, b: &Ellipse, relation: EllipseRelation, mults: &[u8]) {
-    let (k, ex) = (Kernel::new(), Kernel::exact_only());
-    let f = k.intersect_ellipses(a, b);
-    let e = ex.intersect_ellipses(a, b);
-    assert_same(&k, &f, &e);
-    assert_eq!(f.relation, relation);
-    assert_eq!(
-        f.points.iter().map(|p| p.multiplicity).collect::<Vec<_>>(),
-        mults
-    );
-    // And with the roles swapped.
-    let g = k.intersect_ellipses(b, a);
-    assert_eq!(g.points.len(), mults.len());
 }
 
 fn circle(c: [f64; 2], r: f64) -> Ellipse {
     ellipse(c, [[r, 0.0], [0.0, r]])
 }
 
-#[test]
-fn external_tangency() {
-    check(
-        &circle([0.0, 0.0], 1.0),
-        &circle([2.0, 0.0], 1.0),
-        EllipseRelation::ExternallyTangent,
-        &[2],
-    );
-    let e = ellipse([0.0, 0.0], [[2.0, 0.0], [0.0, 1.0]]);
-    check(
-        &e,
-        &circle([3.0, 0.0], 1.0),
-        EllipseRelation::ExternallyTangent,
-        &[2],
-    );
-    // A rotated ellipse (exact 90° matrix) touching a circle from outside.
-    let r = ellipse([0.0, 0.0], [[0.0, -1.0], [2.0, 0.0]]);
-    check(
-        &r,
-        &circle([0.0, 2.5], 0.5),
-        EllipseRelation::ExternallyTangent,
-        &[2],
-    );
+/// The relation and multiplicities of a pair, as the fixtures record them.
+fn recorded(x: &EllipseIntersection) -> (String, Vec<u8>) {
+    (
+        format!("{:?}", x.relation),
+        x.points.iter().map(|p| p.multiplicity).collect(),
+    )
 }
 
-#[test]
-fn internal_tangency() {
-    let e = ellipse([0.0, 0.0], [[2.0, 0.0], [0.0, 1.0]]);
-    // The unit circle touches x²/4 + y² = 1 from inside at (0, ±1).
-    check(
-        &circle([0.0, 0.0], 1.0),
-        &e,
-        EllipseRelation::InternallyTangent { first_inside: true },
-        &[2, 2],
-    );
-    check(
-        &e,
-        &circle([0.5, 0.0], 2.5),
-        EllipseRelation::InternallyTangent { first_inside: true },
-        &[2],
-    );
-    check(
-        &circle([1.0, 0.0], 1.0),
-        &circle([0.0, 0.0], 2.0),
-        EllipseRelation::InternallyTangent { first_inside: true },
-        &[2],
-    );
-}
-
-#[test]
-fn osculating_circles_have_contact_of_order_four() {
-    // x²/4 + y² = 1: curvature radius b²/a = 1/2 at the vertex (2, 0), a²/b = 4 at (0, 1).
-    let e = ellipse([0.0, 0.0], [[2.0, 0.0], [0.0, 1.0]]);
-    check(
-        &circle([1.5, 0.0], 0.5),
-        &e,
-        EllipseRelation::InternallyTangent { first_inside: true },
-        &[4],
-    );
-    check(
-        &circle([0.0, -3.0], 4.0),
-        &e,
-        EllipseRelation::InternallyTangent {
-            first_inside: false,
+/// The relation with the roles of the two ellipses swapped.
+fn swapped(r: EllipseRelation) -> EllipseRelation {
+    match r {
+        EllipseRelation::FirstInsideSecond => EllipseRelation::SecondInsideFirst,
+        EllipseRelation::SecondInsideFirst => EllipseRelation::FirstInsideSecond,
+        EllipseRelation::InternallyTangent { first_inside } => EllipseRelation::InternallyTangent {
+            first_inside: !first_inside,
         },
-        &[4],
-    );
-    // Shifted off the vertex, the circle of the same radius crosses (order 3 contact or more
-    // points): the exact path still agrees with itself.
-    let f = Kernel::new().intersect_ellipses(&circle([1.5, 1.0 / 1024.0], 0.5), &e);
-    assert!(matches!(f.relation, EllipseRelation::Crossing { .. }));
+        r => r,
+    }
 }
 
 #[test]
-fn identical_ellipses_are_reported_as_such() {
-    let e = ellipse([0.25, -0.5], [[2.0, 0.5], [0.25, 1.0]]);
-    // The same curve with its parameter turned by 90°: M·R(90°) = (m₂, −m₁).
-    let m = e.matrix();
-    let f = ellipse(e.center(), [[m[0][1], -m[0][0]], [m[1][1], -m[1][0]]]);
-    check(&e, &e, EllipseRelation::Identical, &[]);
-    check(&e, &f, EllipseRelation::Identical, &[]);
+fn degenerate_fixtures_are_decided_exactly() {
+    // Tangencies (external, internal, at two points), osculation of order 4, identical curves
+    // under different parametrisations, nesting, a 2⁻⁵⁰ overlap, common points on three curves,
+    // tiny and huge scales: tests/data/pairs/*.txt, each with its true relation.
+    let fixtures = pairs::all();
+    assert!(fixtures.len() >= 20, "fixtures found: {}", fixtures.len());
+    for f in &fixtures {
+        let (k, ex) = (Kernel::new(), Kernel::exact_only());
+        let got = k.intersect_ellipses(&f.a, &f.b);
+        assert_same(&k, &got, &ex.intersect_ellipses(&f.a, &f.b));
+        assert_eq!(
+            recorded(&got),
+            (f.relation.clone(), f.multiplicities.clone()),
+            "{}",
+            f.name
+        );
+        // The f64 check of the points needs a normal determinant (not 10⁻⁶⁰⁰).
+        if f.a.det().is_normal() && f.b.det().is_normal() {
+            assert_on_curves(&f.a, &f.b, &got);
+        }
+        let back = k.intersect_ellipses(&f.b, &f.a);
+        assert_eq!(back.relation, swapped(got.relation), "{} swapped", f.name);
+        assert_eq!(back.points.len(), got.points.len(), "{} swapped", f.name);
+    }
 }
 
 #[test]
-fn concentric_and_nested() {
-    let big = ellipse([0.0, 0.0], [[2.0, 0.0], [0.0, 1.0]]);
-    let small = ellipse([0.0, 0.0], [[1.0, 0.0], [0.0, 0.5]]);
-    check(&small, &big, EllipseRelation::FirstInsideSecond, &[]);
-    check(&big, &small, EllipseRelation::SecondInsideFirst, &[]);
-    check(
-        &circle([5.0, 0.0], 1.0),
-        &big,
-        EllipseRelation::Disjoint,
-        &[],
+fn osculating_circle_shifted_off_the_vertex_crosses() {
+    // The circle of curvature at (2, 0) moved by 2⁻¹⁰: contact of order 3 or more points.
+    let f = pairs::named("osculating_inside");
+    let c = f.a.center();
+    let shifted = ellipse([c[0], c[1] + 1.0 / 1024.0], f.a.matrix());
+    let x = Kernel::new().intersect_ellipses(&shifted, &f.b);
+    assert!(
+        matches!(x.relation, EllipseRelation::Crossing { .. }),
+        "{:?}",
+        x.relation
     );
-    // Concentric and crossing: an ellipse and its 90° rotation cross at 4 points.
-    let rot = ellipse([0.0, 0.0], [[0.0, -1.0], [2.0, 0.0]]);
-    check(
-        &big,
-        &rot,
-        EllipseRelation::Crossing {
-            crossings: 4,
-            tangencies: 0,
-        },
-        &[1, 1, 1, 1],
+}
+
+/// The fixtures whose relation or multiplicities `k` gets wrong.
+fn wrong_on_fixtures<K: ConicKernel>(k: &K) -> Vec<String> {
+    pairs::all()
+        .into_iter()
+        .filter(|f| {
+            recorded(&k.intersect_ellipses(&f.a, &f.b))
+                != (f.relation.clone(), f.multiplicities.clone())
+        })
+        .map(|f| f.name)
+        .collect()
+}
+
+/// Whether `k` finds the same point on `a` from its pairs with `b` and `c`, where the three
+/// curves meet at `x`.
+fn same_point_from_two_pairs<K: ConicKernel>(k: &K, x: [f64; 2], [a, b, c]: [Ellipse; 3]) -> bool {
+    let near = |r: EllipseIntersection| {
+        r.points
+            .into_iter()
+            .find(|p| (p.point[0] - x[0]).hypot(p.point[1] - x[1]) < 1e-9)
+            .expect("the common point")
+    };
+    let (p, q) = (
+        near(k.intersect_ellipses(&a, &b)),
+        near(k.intersect_ellipses(&a, &c)),
     );
+    k.compare(&p.on_first, &q.on_first) == Ordering::Equal
+}
+
+/// Triples of curves through one point: the ellipses of `through_one_point_01` and `_02` (at
+/// t = 0 on each), and three Pythagorean circles through the origin.
+fn triple_points() -> Vec<([f64; 2], [Ellipse; 3])> {
+    let (f, g) = (
+        pairs::named("through_one_point_01"),
+        pairs::named("through_one_point_02"),
+    );
+    let circles = [
+        circle([3.0, 4.0], 5.0),
+        circle([-5.0, 12.0], 13.0),
+        circle([8.0, -15.0], 17.0),
+    ];
+    vec![([0.125, -0.25], [f.a, f.b, g.b]), ([0.0, 0.0], circles)]
+}
+
+/// The near-tangent circle pairs (gaps 2⁻³⁰ … 2⁻⁵², overlapping and apart) whose relation `k`
+/// gets wrong.
+fn wrong_near_tangent<K: ConicKernel>(k: &K) -> usize {
+    (30..=52)
+        .flat_map(|e| [2.0 + 2f64.powi(-e), 2.0 - 2f64.powi(-e)])
+        .filter(|&d| {
+            let r = k.intersect_ellipses(&circle([0.0, 0.0], 1.0), &circle([d, 0.0], 1.0));
+            r.relation
+                != Kernel::new()
+                    .intersect_ellipses(&circle([0.0, 0.0], 1.0), &circle([d, 0.0], 1.0))
+                    .relation
+        })
+        .count()
+}
+
+#[test]
+fn float_kernel_errs_on_degenerate_fixtures() {
+    // What exactness buys, measured: the certified kernel is right on every fixture, sees one
+    // point where three curves meet, and gets every near-tangent pair right; plain f64 on the
+    // same polynomials fails at extreme scales (its quartic over- or underflows), sees two
+    // points where there is one, and misjudges some near-tangent pairs.
+    let certified = Kernel::new();
+    assert_eq!(wrong_on_fixtures(&certified), Vec::<String>::new());
+    for (x, t) in triple_points() {
+        assert!(same_point_from_two_pairs(&certified, x, t));
+    }
+    assert_eq!(wrong_near_tangent(&certified), 0);
+    let float = FloatKernel::new();
+    let wrong = wrong_on_fixtures(&float);
+    let same: Vec<bool> = triple_points()
+        .into_iter()
+        .map(|(x, t)| same_point_from_two_pairs(&float, x, t))
+        .collect();
+    let near = wrong_near_tangent(&float);
+    eprintln!(
+        "float kernel: wrong on {} of {} fixtures {wrong:?}; one point from two pairs: {same:?}; \
+         wrong on {near} of 46 near-tangent pairs",
+        wrong.len(),
+        pairs::all().len()
+    );
+    for scale in ["max_axes", "needles_1e-300", "tiny_circles_1e-300"] {
+        assert!(wrong.iter().any(|n| n == scale), "{wrong:?}");
+    }
+    assert!(near > 0, "plain f64 right on every near-tangent pair");
+}
+
+#[test]
+fn float_kernel_agrees_on_generic_pairs() {
+    // Away from degeneracy plain f64 is right: the same relation and number of points on at
+    // least 99 % of seeded random pairs, which is what makes it a fair baseline.
+    let (k, f) = (Kernel::new(), FloatKernel::new());
+    let pairs = ptzcov::benchmark::random_pairs(500, 3);
+    let same = pairs
+        .iter()
+        .filter(|(a, b)| {
+            let (x, y) = (k.intersect_ellipses(a, b), f.intersect_ellipses(a, b));
+            x.relation == y.relation && x.points.len() == y.points.len()
+        })
+        .count();
+    assert!(same * 100 >= pairs.len() * 99, "{same} of {}", pairs.len());
+}
+
+#[test]
+fn one_kernel_serves_several_threads() {
+    // `Kernel: Sync`: four threads share one kernel; every answer equals a private kernel's and
+    // the shared counters add up.
+    let pairs = ptzcov::benchmark::random_pairs(200, 11);
+    let shared = Kernel::new();
+    let alone: Vec<_> = pairs
+        .iter()
+        .map(|(a, b)| shape(&Kernel::new().intersect_ellipses(a, b)))
+        .collect();
+    std::thread::scope(|s| {
+        for _ in 0..4 {
+            s.spawn(|| {
+                for ((a, b), expect) in pairs.iter().zip(&alone) {
+                    assert_eq!(&shape(&shared.intersect_ellipses(a, b)), expect);
+                }
+            });
+        }
+    });
+    let c = shared.counters();
+    let calls = c.filter(Predicate::Pair) + c.exact(Predicate::Pair);
+    assert_eq!(calls, 4 * pairs.len() as u64);
 }
 
 #[test]
@@ -392,7 +457,7 @@ fn three_ellipses_through_one_point_give_one_point() {
     let (q01, q02) = (origin(&cs[0], &cs[1]), origin(&cs[0], &cs[2]));
     assert_eq!(k.compare(&q01.on_first, &q02.on_first), Ordering::Equal);
     assert!(
-        k.counters().compare_exact > 0,
+        k.counters().exact(Predicate::Compare) > 0,
         "equality needs the exact path"
     );
 }
