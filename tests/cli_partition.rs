@@ -441,9 +441,8 @@ fn arrangement_reports_every_bad_line() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     let lines: Vec<&str> = stderr.lines().collect();
     assert_eq!(lines[..5], expected, "{stderr}");
-    // Line 8's determinant underflows to 0: the kernel refuses it, and the message names the line.
-    assert_eq!(lines.len(), 6, "{stderr}");
-    assert!(lines[5].starts_with(&format!("error: {f}:8: ")), "{stderr}");
+    // Line 8's determinant underflows in f64, but its sign is decided exactly: it is accepted.
+    assert_eq!(lines.len(), 5, "{stderr}");
     assert_eq!(out.status.code(), Some(2));
     assert!(out.stdout.is_empty());
 

@@ -8,13 +8,13 @@ use super::counters::{AtomicCounters, Counters, Path, Predicate};
 use super::curve::{Curve, CurveError, Ellipse, Segment};
 use super::intersect::{
     EllipseIntersection, EllipseRelation, IntersectionPoint, Sample, SegmentIntersection, Side,
-    containment_relation, sample_in, side_from_sign,
+    relation_of, sample_in, side_from_sign,
 };
 use super::param::{Param, angle_to_key, key_of_t};
 use super::polys::{self, ellipse_on_line, quartic};
 use super::quartic::{cubic_largest_root, float_real_roots};
 use super::traits::ConicKernel;
-use super::{SamplePoint, check_sample};
+use super::{SamplePoint, checked_sample};
 use std::cmp::Ordering;
 
 /// A conic kernel in plain `f64` (see the module documentation). Every call is counted on the
@@ -160,20 +160,9 @@ impl ConicKernel for FloatKernel {
                 }
             })
             .collect();
-        let crossings = points.iter().filter(|p| p.multiplicity % 2 == 1).count();
-        let tangencies = points.len() - crossings;
-        let relation = if crossings > 0 {
-            EllipseRelation::Crossing {
-                crossings,
-                tangencies,
-            }
-        } else {
-            containment_relation(
-                sign_off_roots(&c),
-                sign_off_roots(&quartic::<f64>(b, a)),
-                tangencies > 0,
-            )
-        };
+        let relation = relation_of(&points, || {
+            (sign_off_roots(&c), sign_off_roots(&quartic::<f64>(b, a)))
+        });
         EllipseIntersection {
             relation,
             points,
@@ -223,10 +212,9 @@ impl ConicKernel for FloatKernel {
     }
 
     fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
-        check_sample(at);
         SamplePoint {
             on: *on,
-            at: at.clone(),
+            at: checked_sample(on, at),
             fe: None,
         }
     }

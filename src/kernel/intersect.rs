@@ -364,8 +364,27 @@ fn filter_pair(
     })
 }
 
+/// The relation of two ellipses from their common points (in multiplicity) and, when none is a
+/// crossing, the signs of a point of each in the other (`sides`; negative: inside).
+pub(crate) fn relation_of(
+    points: &[IntersectionPoint],
+    sides: impl FnOnce() -> (i8, i8),
+) -> EllipseRelation {
+    let crossings = points.iter().filter(|p| p.multiplicity % 2 == 1).count();
+    let tangencies = points.len() - crossings;
+    if crossings > 0 {
+        EllipseRelation::Crossing {
+            crossings,
+            tangencies,
+        }
+    } else {
+        let (a_in_b, b_in_a) = sides();
+        containment_relation(a_in_b, b_in_a, tangencies > 0)
+    }
+}
+
 /// The relation from the signs of each curve's sample point in the other (negative: inside).
-pub(crate) fn containment_relation(a_in_b: i8, b_in_a: i8, touching: bool) -> EllipseRelation {
+fn containment_relation(a_in_b: i8, b_in_a: i8, touching: bool) -> EllipseRelation {
     match (a_in_b < 0, b_in_a < 0, touching) {
         (true, _, false) => EllipseRelation::FirstInsideSecond,
         (_, true, false) => EllipseRelation::SecondInsideFirst,
@@ -557,20 +576,9 @@ pub(crate) fn exact_ellipses(a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
             }
         })
         .collect();
-    let crossings = points.iter().filter(|p| p.multiplicity % 2 == 1).count();
-    let tangencies = points.len() - crossings;
-    let relation = if crossings > 0 {
-        EllipseRelation::Crossing {
-            crossings,
-            tangencies,
-        }
-    } else {
-        containment_relation(
-            exact_sample_sign(&ca, &cb),
-            exact_sample_sign(&cb, &ca),
-            tangencies > 0,
-        )
-    };
+    let relation = relation_of(&points, || {
+        (exact_sample_sign(&ca, &cb), exact_sample_sign(&cb, &ca))
+    });
     EllipseIntersection {
         relation,
         points,

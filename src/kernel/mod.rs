@@ -74,11 +74,20 @@ const _: () = {
     shareable::<FloatKernel>();
 };
 
-/// Panics unless a key sample is a finite number: the contract of every method taking a
-/// [`Sample`] (the kernel's own samples always satisfy it).
-fn check_sample(at: &Sample) {
-    if let Sample::Key(k) = at {
-        assert!(k.is_finite(), "a sample key must be finite, got {k}");
+/// A sample as the kernel reads it: an ellipse key of ±2 is t = ∞. Panics unless a key is
+/// finite and, on an ellipse, in [−2, 2]: the contract of every method taking a [`Sample`]
+/// (the kernel's own samples always satisfy it).
+fn checked_sample(on: &Curve, at: &Sample) -> Sample {
+    match (on, at) {
+        (_, Sample::Key(k)) => assert!(k.is_finite(), "a sample key must be finite, got {k}"),
+        _ => return at.clone(),
+    }
+    match (on, at) {
+        (Curve::Ellipse(_), Sample::Key(k)) if k.abs() >= 2.0 => {
+            assert!(k.abs() == 2.0, "an ellipse key lies in [-2, 2], got {k}");
+            Sample::Infinity
+        }
+        _ => at.clone(),
     }
 }
 
@@ -203,7 +212,7 @@ impl Kernel {
     /// Which side of `of` the point of `on` at parameter `at` lies on.
     ///
     /// # Panics
-    /// If `at` is a key that is not finite.
+    /// If `at` is a key that is not finite, or an ellipse key outside [−2, 2].
     pub fn side(&self, on: &Curve, at: &Sample, of: &Curve) -> Side {
         self.side_at(&self.sample_point(on, at), of)
     }
@@ -211,9 +220,9 @@ impl Kernel {
     /// The point of `on` at `at`, prepared once for side tests against several curves.
     ///
     /// # Panics
-    /// If `at` is a key that is not finite.
+    /// If `at` is a key that is not finite, or an ellipse key outside [−2, 2].
     pub fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
-        check_sample(at);
+        let at = &checked_sample(on, at);
         let fe = if self.exact_only {
             None
         } else {

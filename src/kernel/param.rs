@@ -201,8 +201,14 @@ impl Param {
     }
 
     /// A parameter known only by an `f64` key (the plain floating-point kernel's); read exactly,
-    /// it is the point that key names.
+    /// it is the point that key names. A non-finite key (from an overflowing point) is read as
+    /// 0, an ellipse key beyond ±2 as t = ∞.
     pub(crate) fn approximate(key: f64, on_ellipse: bool) -> Param {
+        let key = match (key.is_finite(), on_ellipse) {
+            (false, _) => 0.0,
+            (true, true) if key.abs() >= 2.0 => 2.0,
+            _ => key,
+        };
         Param {
             on_ellipse,
             ..Param::segment_point(key)
@@ -271,11 +277,11 @@ impl Param {
         self.exact
             .get_or_init(|| {
                 let Some(src) = self.source else {
-                    // An exact key whose value was not built yet.
-                    let x = if self.on_ellipse {
-                        key_to_param(self.lo)
-                    } else {
-                        Rational::from_f64(self.lo).expect("finite")
+                    // An exact key whose value was not built yet (κ = 2 is t = ∞).
+                    let x = match self.on_ellipse {
+                        true if self.lo >= 2.0 => return Arc::new(ExactParam::Infinity),
+                        true => key_to_param(self.lo),
+                        false => Rational::from_f64(self.lo).expect("finite"),
                     };
                     return Arc::new(ExactParam::Finite(RealAlg::rational(x)));
                 };
