@@ -113,6 +113,7 @@ pub(crate) struct AtomicCounters([[AtomicU64; 2]; KINDS]);
 
 impl AtomicCounters {
     /// Counts one call of `kind` decided by `path`.
+    #[inline]
     pub fn bump(&self, kind: Predicate, path: Path) {
         self.0[kind as usize][path as usize].fetch_add(1, Ordering::Relaxed);
     }

@@ -2,6 +2,7 @@
 //! unit circle, and segments (edges of Ω). Every `f64` stored here is read as the exact rational it
 //! denotes, so the floating-point filter and the exact layer see the same curve.
 
+use super::fe::{down, up};
 use std::fmt;
 
 /// Why a curve could not be built.
@@ -49,6 +50,48 @@ impl std::error::Error for CurveError {}
 pub struct Ellipse {
     c: [f64; 2],
     m: [[f64; 2]; 2],
+    /// Certified bounds (σ_min, σ_max) on the singular values of `m` (see [`radii`]).
+    radii: (f64, f64),
+}
+
+/// Certified bounds `(σ_min, σ_max)` on the singular values of M: the ellipse lies in the disc
+/// of radius σ_max about its centre and contains the disc of radius σ_min. With F = |M|²_F and
+/// D = det M > 0, σ_max² = (F + √(F² − 4D²))/2, increasing in F and decreasing in D, and
+/// σ_min = D/σ_max. When every non-zero entry has magnitude in [2⁻²⁰⁰, 2²⁰⁰] no operation
+/// underflows or overflows, each rounding is a factor 1 ± u, and margins of 2⁻⁴⁰ cover them;
+/// otherwise every operation is rounded outward (proofs/intersection.md, "Discs first"). `(0, ∞)`
+/// when the bounds are not finite.
+fn radii(m: &[[f64; 2]; 2]) -> (f64, f64) {
+    const LO: f64 = f64::from_bits((1023 - 200) << 52);
+    const HI: f64 = f64::from_bits((1023 + 200) << 52);
+    const T: f64 = f64::from_bits((1023 - 40) << 52);
+    let plain = m
+        .iter()
+        .flatten()
+        .all(|v| *v == 0.0 || (LO..=HI).contains(&v.abs()));
+    let (p, q) = (m[0][0] * m[1][1], m[0][1] * m[1][0]);
+    let (f, d, disc) = if plain {
+        let f = m.iter().flatten().map(|v| v * v).sum::<f64>() * (1.0 + T);
+        let d = ((p - q) - T * (p.abs() + q.abs())).max(0.0);
+        let f2 = f * f;
+        (f, d, ((f2 - 4.0 * (d * d)) + T * f2).max(0.0))
+    } else {
+        let f = m.iter().flatten().fold(0.0, |acc, v| up(acc + up(v * v)));
+        let d = down(down(p) - up(q)).max(0.0);
+        // F ≥ 2D exactly, so F⁺² − 4D⁻² ≥ 0.
+        (f, d, up(up(f * f) - down(4.0 * down(d * d))).max(0.0))
+    };
+    let smax = if plain {
+        up((0.5 * (f + disc.sqrt()) * (1.0 + T)).sqrt())
+    } else {
+        up(up(0.5 * up(f + up(disc.sqrt()))).sqrt())
+    };
+    let smin = down(d / smax).max(0.0);
+    if smax.is_finite() {
+        (smin, smax)
+    } else {
+        (0.0, f64::INFINITY)
+    }
 }
 
 impl Ellipse {
@@ -58,12 +101,15 @@ impl Ellipse {
         if !c.iter().chain(m.iter().flatten()).all(|v| v.is_finite()) {
             return Err(CurveError::NonFinite);
         }
-        // Exact sign of m11·m22 − m21·m12, for every finite entry (tiny and huge ones too).
-        let det = super::orient2d([0.0, 0.0], [m[0][0], m[1][0]], [m[0][1], m[1][1]]);
-        if det != Some(std::cmp::Ordering::Greater) {
+        // Exact sign of m11·m22 − m12·m21, for every finite entry (tiny and huge ones too).
+        if super::orient::det_sign(m) != Some(std::cmp::Ordering::Greater) {
             return Err(CurveError::NotPositivelyOriented);
         }
-        Ok(Ellipse { c, m })
+        Ok(Ellipse {
+            c,
+            m,
+            radii: radii(&m),
+        })
     }
 
     /// The ellipse with centre `c`, semi-axes `a` (along direction `theta`) and `b`.
@@ -81,10 +127,19 @@ impl Ellipse {
     /// The ellipse scaled by 2^k about the origin, or `None` unless that is exact for every entry
     /// (no bit lost to underflow, no overflow).
     pub(crate) fn scaled(&self, k: i32) -> Option<Ellipse> {
+        let m = [scale_exact(self.m[0], k)?, scale_exact(self.m[1], k)?];
         Some(Ellipse {
             c: scale_exact(self.c, k)?,
-            m: [scale_exact(self.m[0], k)?, scale_exact(self.m[1], k)?],
+            m,
+            radii: radii(&m),
         })
+    }
+
+    /// Certified bounds `(σ_min, σ_max)`: the ellipse contains the disc of radius σ_min about
+    /// its centre and lies in the disc of radius σ_max.
+    #[inline]
+    pub(crate) fn radii(&self) -> (f64, f64) {
+        self.radii
     }
 
     /// The centre `c`.
@@ -237,13 +292,13 @@ impl Curve {
         }
     }
 
-    /// Every coordinate of the curve.
-    pub(crate) fn entries(&self) -> impl Iterator<Item = f64> {
-        let v: [f64; 6] = match self {
+    /// Every coordinate of the curve (a segment's padded with zeros).
+    #[inline]
+    pub(crate) fn coordinates(&self) -> [f64; 6] {
+        match self {
             Curve::Ellipse(e) => [e.c[0], e.c[1], e.m[0][0], e.m[0][1], e.m[1][0], e.m[1][1]],
             Curve::Segment(s) => [s.p[0], s.p[1], s.q[0], s.q[1], 0.0, 0.0],
-        };
-        v.into_iter()
+        }
     }
 
     /// Conservative bounding box `[xmin, ymin, xmax, ymax]`.

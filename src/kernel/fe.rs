@@ -15,6 +15,18 @@ const PAD: f64 = 1.0 + 1.0 / 281_474_976_710_656.0; // 1 + 2^-48
 /// Absolute guard covering underflow (subnormal results have absolute error ≤ 2^-1075).
 const ETA: f64 = 1.0e-307;
 
+/// `x` rounded up: a correctly rounded result is within half an ulp of the exact value, so one
+/// step outward bounds it, underflow and overflow included (proofs/intersection.md, "Outward
+/// rounding").
+pub(crate) fn up(x: f64) -> f64 {
+    x.next_up()
+}
+
+/// `x` rounded down (see [`up`]).
+pub(crate) fn down(x: f64) -> f64 {
+    x.next_down()
+}
+
 /// A value and a bound on its error; see the module documentation.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(crate) struct Fe {
@@ -133,6 +145,7 @@ pub(crate) struct Ab {
 }
 
 /// The input range in which [`Ab`] bounds hold (underflow cannot matter there).
+#[inline]
 pub(crate) fn ab_range(x: f64) -> bool {
     let m = x.abs();
     m == 0.0 || (9.313225746154785e-10..=1_073_741_824.0).contains(&m)

@@ -4,7 +4,7 @@
 use super::algebraic::{RealAlg, isolate_real_roots};
 use super::curve::{Curve, Ellipse, Segment, normalising_exponent, scale_exact};
 use super::exact;
-use super::fe::{Ab, Fe, ab_range};
+use super::fe::{Ab, Fe, ab_range, down, up};
 use super::param::{ExactParam, PairSource, Param, key_of_t, key_to_param};
 use super::polys::{self, ellipse_on_line, implicit, line_on_ellipse, quartic};
 use super::quartic::certified_real_roots;
@@ -168,44 +168,21 @@ fn fe_point(p: &[Fe; 2]) -> ([f64; 2], f64) {
     ([p[0].v, p[1].v], (p[0].e + p[1].e) * (1.0 + SLACK))
 }
 
-/// `x` rounded up and down: a correctly rounded result is within half an ulp of the exact value,
-/// so one step outward bounds it, underflow and overflow included (proofs/intersection.md,
-/// "Outward rounding").
-fn up(x: f64) -> f64 {
-    x.next_up()
-}
-
-fn down(x: f64) -> f64 {
-    x.next_down()
-}
-
-/// Certified bounds `(σ_min, σ_max)` on the singular values of M: the ellipse lies in the disc
-/// of radius σ_max about its centre and contains the disc of radius σ_min. With F = |M|²_F and
-/// D = det M > 0, σ_max² = (F + √(F² − 4D²))/2, increasing in F and decreasing in D, and
-/// σ_min = D/σ_max; every operation is rounded outward, so the bounds hold exactly. `(0, ∞)`
-/// when they are not finite.
-fn radii(e: &Ellipse) -> (f64, f64) {
-    let m = e.matrix();
-    let f_hi = m.iter().flatten().fold(0.0, |acc, v| up(acc + up(v * v)));
-    let d_lo = down(down(m[0][0] * m[1][1]) - up(m[0][1] * m[1][0])).max(0.0);
-    // F ≥ 2D exactly, so F_hi² − 4D_lo² ≥ 0.
-    let disc_hi = up(up(f_hi * f_hi) - down(4.0 * down(d_lo * d_lo))).max(0.0);
-    let smax = up(up(0.5 * up(f_hi + up(disc_hi.sqrt()))).sqrt());
-    let smin = down(d_lo / smax).max(0.0);
-    if smax.is_finite() {
-        (smin, smax)
-    } else {
-        (0.0, f64::INFINITY)
-    }
-}
-
-/// Certified bounds on the distance between the centres, rounded outward.
+/// Certified bounds on the distance between the centres. Far from underflow and overflow each
+/// of the five operations errs by a factor within 1 ± u, so 2⁻⁵⁰ of relative slack covers them;
+/// elsewhere every operation is rounded outward.
 fn centre_distance(a: &Ellipse, b: &Ellipse) -> (f64, f64) {
     let (ca, cb) = (a.center(), b.center());
+    let d = [(ca[0] - cb[0]).abs(), (ca[1] - cb[1]).abs()];
+    let plain = |v: f64| v == 0.0 || (1e-150..=1e150).contains(&v);
+    if plain(d[0]) && plain(d[1]) {
+        let dist = (d[0] * d[0] + d[1] * d[1]).sqrt();
+        const SLACK: f64 = 1.0 / 1_125_899_906_842_624.0; // 2^-50
+        return (dist * (1.0 - SLACK), dist * (1.0 + SLACK));
+    }
     let (mut lo2, mut hi2) = (0.0, 0.0);
-    for k in 0..2 {
-        let d = (ca[k] - cb[k]).abs();
-        let (lo, hi) = (down(d).max(0.0), up(d));
+    for v in d {
+        let (lo, hi) = (down(v).max(0.0), up(v));
         lo2 = down(lo2 + down(lo * lo)).max(0.0);
         hi2 = up(hi2 + up(hi * hi));
     }
@@ -214,7 +191,7 @@ fn centre_distance(a: &Ellipse, b: &Ellipse) -> (f64, f64) {
 
 /// Disjoint or nested by bounding and inscribed discs alone, when the discs decide it.
 fn disc_relation(a: &Ellipse, b: &Ellipse) -> Option<EllipseRelation> {
-    let ((amin, amax), (bmin, bmax)) = (radii(a), radii(b));
+    let ((amin, amax), (bmin, bmax)) = (a.radii(), b.radii());
     let (lo, hi) = centre_distance(a, b);
     if lo > up(amax + bmax) {
         Some(EllipseRelation::Disjoint)
@@ -236,30 +213,23 @@ pub(crate) const SIDE_DEPTH: u32 = 16;
 pub(crate) const SAMPLE_DEPTH: u32 = 8;
 
 /// Whether all of an ellipse's entries suit the [`Ab`] bounds.
+#[inline]
 fn in_ab_range(e: &Ellipse) -> bool {
-    e.center()
-        .iter()
-        .chain(e.matrix().iter().flatten())
-        .all(|&x| ab_range(x))
+    curve_in_ab_range(&Curve::Ellipse(*e))
 }
 
 /// Whether all of a curve's coordinates suit the [`Ab`] bounds.
+#[inline]
 fn curve_in_ab_range(c: &Curve) -> bool {
-    match c {
-        Curve::Ellipse(e) => in_ab_range(e),
-        Curve::Segment(s) => s.start().iter().chain(s.end().iter()).all(|&x| ab_range(x)),
-    }
+    c.coordinates().iter().all(|&x| ab_range(x))
 }
 
 /// The curves scaled by the common power of two 2^k that brings their largest coordinate into
-/// [1, 2), when some coordinate does not suit [`Ab`] and the scaling is exact for every
-/// coordinate: relations, parameters and sides are unchanged, and points scale back by 2^−k
-/// (proofs/intersection.md, "Scaling").
+/// [1, 2), when that is exact for every coordinate: relations, parameters and sides are
+/// unchanged, and points scale back by 2^−k (proofs/intersection.md, "Scaling"). Used when some
+/// coordinate does not suit [`Ab`].
 fn normalised<const N: usize>(curves: [Curve; N]) -> Option<(i32, [Curve; N])> {
-    if curves.iter().all(curve_in_ab_range) {
-        return None;
-    }
-    let k = normalising_exponent(curves.iter().flat_map(|c| c.entries()))?;
+    let k = normalising_exponent(curves.iter().flat_map(|c| c.coordinates()))?;
     let mut out = curves;
     for c in out.iter_mut() {
         *c = c.scaled(k)?;
@@ -282,18 +252,24 @@ fn unscaled((p, e): ([f64; 2], f64), k: i32) -> ([f64; 2], f64) {
 /// The filter for two ellipses; `None` hands over to the exact path.
 pub(crate) fn filter_ellipses(a: &Ellipse, b: &Ellipse) -> Option<EllipseIntersection> {
     let source = [Curve::Ellipse(*a), Curve::Ellipse(*b)];
-    match normalised(source) {
-        Some((k, [Curve::Ellipse(sa), Curve::Ellipse(sb)])) => filter_pair(&sa, &sb, source, k),
-        _ => filter_pair(a, b, source, 0),
-    }
+    let ab = in_ab_range(a) && in_ab_range(b);
+    // Scaled only when the plain attempt fails on coordinates outside the Ab range.
+    filter_pair(a, b, source, 0, ab).or_else(|| match normalised(source).filter(|_| !ab) {
+        Some((k, [Curve::Ellipse(sa), Curve::Ellipse(sb)])) => {
+            filter_pair(&sa, &sb, source, k, in_ab_range(&sa) && in_ab_range(&sb))
+        }
+        _ => None,
+    })
 }
 
-/// The filter on two ellipses scaled by 2^k from `source`.
+/// The filter on two ellipses scaled by 2^k from `source`; `ab` when their coordinates suit
+/// [`Ab`].
 fn filter_pair(
     a: &Ellipse,
     b: &Ellipse,
     source: [Curve; 2],
     k: i32,
+    ab: bool,
 ) -> Option<EllipseIntersection> {
     if let Some(relation) = disc_relation(a, b) {
         return Some(EllipseIntersection {
@@ -302,7 +278,7 @@ fn filter_pair(
             filtered: true,
         });
     }
-    let coeffs = if in_ab_range(a) && in_ab_range(b) {
+    let coeffs = if ab {
         // Every path in the quartic's formulas has at most 8 operations.
         quartic::<Ab>(a, b).map(|c| c.to_fe(QUARTIC_DEPTH))
     } else {
@@ -589,12 +565,14 @@ pub(crate) fn exact_ellipses(a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
 /// The filter for an ellipse and a segment.
 pub(crate) fn filter_segment(e: &Ellipse, s: &Segment) -> Option<SegmentIntersection> {
     let source = [Curve::Ellipse(*e), Curve::Segment(*s)];
-    match normalised(source) {
-        Some((k, [Curve::Ellipse(se), Curve::Segment(ss)])) => {
+    // Scaled only when the plain attempt fails on coordinates outside the Ab range.
+    let in_range = || source.iter().all(curve_in_ab_range);
+    filter_on_segment(e, s, source, 0).or_else(|| match normalised(source) {
+        Some((k, [Curve::Ellipse(se), Curve::Segment(ss)])) if !in_range() => {
             filter_on_segment(&se, &ss, source, k)
         }
-        _ => filter_on_segment(e, s, source, 0),
-    }
+        _ => None,
+    })
 }
 
 /// The filter on an ellipse and a segment scaled by 2^k from `source`.
@@ -783,11 +761,13 @@ pub(crate) fn sample_fe(on: &Curve, at: &Sample) -> Option<FilterPoint> {
         Sample::Key(k) => ab_range(*k) && ab_range(if k.abs() > 1.0 { 2.0 - k.abs() } else { *k }),
         _ => true,
     };
-    let (scale, on) = match normalised([*on]) {
-        Some((k, [scaled])) => (k, scaled),
-        None => (0, *on),
+    let in_range = curve_in_ab_range(on);
+    let (scale, on) = if in_range {
+        (0, *on)
+    } else {
+        normalised([*on]).map_or((0, *on), |(k, [scaled])| (k, scaled))
     };
-    let at = if key_ok && curve_in_ab_range(&on) {
+    let at = if key_ok && (in_range || curve_in_ab_range(&on)) {
         let (x, w) = sample_in::<Ab>(&on, at)?;
         PointIn::Ab(x, w)
     } else {
@@ -849,19 +829,22 @@ pub(crate) fn side_exact(on: &Curve, at: &Sample, of: &Curve) -> Side {
 /// Sign of G or L at a point, by the filter (on the point and curve scaled together to unit
 /// size when that is exact).
 pub(crate) fn point_side_filter(p: [f64; 2], of: &Curve) -> Option<Side> {
-    let in_range = curve_in_ab_range(of) && p.iter().all(|&v| ab_range(v));
-    let scaled = (!in_range)
-        .then(|| normalising_exponent(of.entries().chain(p)))
-        .flatten()
-        .and_then(|k| Some((scale_exact(p, k)?, of.scaled(k)?)));
-    let (p, of) = scaled.unwrap_or((p, *of));
-    let of = &of;
-    let q = p.map(Fe::exact);
-    let v = match of {
-        Curve::Ellipse(e) => implicit::<Fe>(e, &q),
-        Curve::Segment(s) => polys::line::<Fe>(s, &q),
+    let sign = |p: [f64; 2], of: &Curve| {
+        let q = p.map(Fe::exact);
+        match of {
+            Curve::Ellipse(e) => implicit::<Fe>(e, &q),
+            Curve::Segment(s) => polys::line::<Fe>(s, &q),
+        }
+        .sign()
     };
-    v.sign().map(|s| side_from_sign(of, s))
+    let in_range = || curve_in_ab_range(of) && p.iter().all(|&v| ab_range(v));
+    sign(p, of)
+        .or_else(|| {
+            let k = normalising_exponent(of.coordinates().into_iter().chain(p))?;
+            let (p, of) = (scale_exact(p, k)?, of.scaled(k)?);
+            (!in_range()).then(|| sign(p, &of)).flatten()
+        })
+        .map(|s| side_from_sign(of, s))
 }
 
 /// Sign of G or L at a point, exactly.

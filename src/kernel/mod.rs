@@ -77,6 +77,7 @@ const _: () = {
 /// A sample as the kernel reads it: an ellipse key of ±2 is t = ∞. Panics unless a key is
 /// finite and, on an ellipse, in [−2, 2]: the contract of every method taking a [`Sample`]
 /// (the kernel's own samples always satisfy it).
+#[inline]
 fn checked_sample(on: &Curve, at: &Sample) -> Sample {
     match (on, at) {
         (_, Sample::Key(k)) => assert!(k.is_finite(), "a sample key must be finite, got {k}"),
@@ -222,17 +223,13 @@ impl Kernel {
     /// # Panics
     /// If `at` is a key that is not finite, or an ellipse key outside [−2, 2].
     pub fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
-        let at = &checked_sample(on, at);
+        let at = checked_sample(on, at);
         let fe = if self.exact_only {
             None
         } else {
-            intersect::sample_fe(on, at)
+            intersect::sample_fe(on, &at)
         };
-        SamplePoint {
-            on: *on,
-            at: at.clone(),
-            fe,
-        }
+        SamplePoint { on: *on, at, fe }
     }
 
     /// Which side of `of` a prepared sample point lies on.

@@ -60,13 +60,27 @@ fn filtered(a: [f64; 2], b: [f64; 2], c: [f64; 2]) -> Option<Ordering> {
     Some(orient2d_exact(a, b, c))
 }
 
-/// Whether `v` is a multiple of 2⁻⁵¹¹ of magnitude at most 2⁵⁰⁹: with all six coordinates so,
-/// every intermediate of Shewchuk's predicate is a multiple of 2⁻¹⁰²² (never subnormal) below
-/// 2¹⁰²³ (never overflowing), which is the condition under which it is exact.
+/// Whether `v` is 0 or has magnitude in [2⁻⁴⁵⁹, 2⁵⁰⁹]: then its ulp is at least 2⁻⁵¹¹, so it is
+/// a multiple of 2⁻⁵¹¹. With all six coordinates so, every intermediate of Shewchuk's predicate
+/// is a multiple of 2⁻¹⁰²² (never subnormal) below 2¹⁰²³ (never overflowing), the condition
+/// under which it is exact.
 fn in_robust_range(v: f64) -> bool {
-    const TWO_509: f64 = f64::from_bits((1023 + 509) << 52);
-    const TWO_511: f64 = f64::from_bits((1023 + 511) << 52);
-    v.abs() <= TWO_509 && (v * TWO_511).fract() == 0.0
+    const LO: f64 = f64::from_bits((1023 - 459) << 52);
+    const HI: f64 = f64::from_bits((1023 + 509) << 52);
+    v == 0.0 || (LO..=HI).contains(&v.abs())
+}
+
+/// The sign of det m = m₁₁m₂₂ − m₁₂m₂₁, exact for every finite entry (`None` otherwise). The
+/// filter: with P = fl(m₁₁m₂₂), Q = fl(m₁₂m₂₁), |fl(P − Q) − det m| ≤ (2u + 2u²)(|P| + |Q|) + 2η,
+/// covered by fl(3u·fl(|P| + |Q|)) + 2⁻¹⁰⁷⁰; else [`orient2d`] of the columns.
+pub(crate) fn det_sign(m: [[f64; 2]; 2]) -> Option<Ordering> {
+    let (p, q) = (m[0][0] * m[1][1], m[0][1] * m[1][0]);
+    let det = p - q;
+    let bound = 3.0 * U * (p.abs() + q.abs()) + TINY;
+    if det.is_finite() && bound.is_finite() && det.abs() > bound {
+        return det.partial_cmp(&0.0);
+    }
+    orient2d([0.0, 0.0], [m[0][0], m[1][0]], [m[0][1], m[1][1]])
 }
 
 /// The same sign in exact rational arithmetic.
