@@ -16,7 +16,7 @@
 //! | [`scenario`] | scenario files (JSON/TOML), validation with one message per problem | — |
 //! | [`coverage::camera`] | agent state and limits, sensing footprint a, b, q_c, guaranteed ellipse, boundary Jacobians | eqs. (2)–(6), (9), (23)–(27) |
 //! | [`coverage::quality`], [`coverage::density`], [`coverage::region`], [`coverage::swarm`] | quality f and its derivatives, density φ, Ω, the swarm | eqs. (12)–(13), (14) |
-//! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides | — |
+//! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides, `orient2d`; the [`kernel::ConicKernel`] seam with the certified [`kernel::Kernel`] and the plain [`kernel::FloatKernel`] | — |
 //! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, and the order around each vertex | — |
 //! | [`coverage::partition`] | cells W_i, common regions W_c^l, neutral region O, their loops, areas by Green's theorem, H | eqs. (14)–(18) |
 //! | [`coverage::integrals`] | closed-form arc integrals and Gauss–Legendre quadrature for a density | — |

@@ -309,3 +309,51 @@ impl Curve {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rug::Rational;
+
+    /// Exactly: σ_min⁻ ≤ σ_min and σ_max ≤ σ_max⁺, where σ_max² = (F + √(F² − 4D²))/2 and
+    /// σ_min = D/σ_max, tested by squaring in rationals.
+    fn bounds_hold(m: &[[f64; 2]; 2]) -> bool {
+        let q = |v: f64| Rational::from_f64(v).expect("finite");
+        let (lo, hi) = radii(m);
+        let f: Rational = m.iter().flatten().map(|&v| q(v) * q(v)).sum();
+        let d = q(m[0][0]) * q(m[1][1]) - q(m[0][1]) * q(m[1][0]);
+        let disc = Rational::from(&f * &f) - Rational::from(&d * &d) * 4u32;
+        // σ_max ≤ hi ⟺ 2hi² − F ≥ √disc.
+        let upper = hi.is_infinite() || {
+            let g = q(hi) * q(hi) * 2u32 - &f;
+            g >= 0 && Rational::from(&g * &g) >= disc
+        };
+        // lo ≤ D/σ_max ⟺ lo²(F + √disc) ≤ 2D² ⟺ lo²√disc ≤ 2D² − lo²F.
+        let l2 = q(lo) * q(lo);
+        let rhs = Rational::from(&d * &d) * 2u32 - Rational::from(&l2 * &f);
+        let lower = rhs >= 0 && Rational::from(&l2 * &l2) * disc <= Rational::from(&rhs * &rhs);
+        upper && lower
+    }
+
+    #[test]
+    fn radii_bound_the_singular_values_exactly() {
+        // Near-circular matrices (where F² − 4D² cancels), at scales from 2⁻¹⁰⁷⁰ to 2¹⁰⁰⁰, in
+        // both the plain and the outward-rounded regime.
+        let mut rng = crate::workload::Rng::new(16);
+        for e in (-1070..=1000).step_by(10) {
+            let s = 2f64.powi(e);
+            for _ in 0..40 {
+                let t = rng.range(0.0, 6.3);
+                let eps = 2f64.powi(-(rng.range(0.0, 60.0) as i32));
+                let (c, si) = (t.cos(), t.sin());
+                let m = [
+                    [c * s, -si * s * (1.0 + eps)],
+                    [si * s, c * s * (1.0 + eps)],
+                ];
+                if let Ok(ell) = Ellipse::new([0.0, 0.0], m) {
+                    assert!(bounds_hold(&ell.m), "{m:?}");
+                }
+            }
+        }
+    }
+}

@@ -4,9 +4,16 @@
 //! themselves.
 //!
 //! Every predicate is decided correctly for every finite input: a floating-point filter with a
-//! certified error bound (`fe`) answers when it can, exact rational arithmetic (`exact`) when
-//! it must. [`Counters`] records how often each path was taken. The mathematics is in
-//! proofs/intersection.md.
+//! certified error bound (`fe`) answers when it can, exact arithmetic (`exact`, `algebraic`)
+//! when it must, through one dispatcher that counts the path taken ([`Counters`], by
+//! [`Predicate`]). [`ConicKernel`] is the seam the combinatorics are written against; [`Kernel`]
+//! is the certified implementation and [`FloatKernel`] the plain `f64` one. [`orient2d`] is the
+//! exact orientation of three points. The mathematics is in proofs/intersection.md.
+//!
+//! Inputs are checked at the boundary: curves by their constructors, points by
+//! [`Kernel::point_side`] (an error for NaN or infinity). Samples and parameters are the kernel's
+//! own values; a method given one that breaks its documented contract (a non-finite key,
+//! `sample_between` with a ≥ b) panics with a message saying so.
 //!
 //! ```
 //! use ptzcov::kernel::{Ellipse, EllipseRelation, Kernel};
