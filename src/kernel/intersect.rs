@@ -477,7 +477,7 @@ fn match_points(
     // Terminates: both lists name the same points, and distinct points are a positive distance
     // apart, so shrinking every interval eventually separates their boxes. The precision doubles
     // each round, so points 2^−b apart take about log₂ b rounds.
-    let mut bits = 60;
+    let mut bits: u32 = 60;
     loop {
         let lb: Vec<_> = left.iter().map(|x| point_box(lc, &x.0)).collect();
         let rb: Vec<_> = right.iter().map(|x| point_box(rc, &x.0)).collect();
@@ -493,7 +493,7 @@ fn match_points(
         if unique && used.iter().all(|&u| u <= 1) {
             return hits.into_iter().map(|h| h[0]).collect();
         }
-        bits *= 2;
+        bits = bits.saturating_mul(2);
         left.iter_mut().for_each(|x| refine(&mut x.0, bits));
         right.iter_mut().for_each(|x| refine(&mut x.0, bits));
     }

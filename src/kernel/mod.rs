@@ -185,9 +185,9 @@ impl Kernel {
             }
             (ExactParam::Finite(r), ExactParam::Finite(s)) => {
                 let (mut r, mut s) = (r.clone(), s.clone());
-                let mut bits = 60;
+                let mut bits: u32 = 60;
                 while r.hi() >= s.lo() {
-                    bits *= 2;
+                    bits = bits.saturating_mul(2);
                     r.refine_bits(bits);
                     s.refine_bits(bits);
                 }

@@ -65,3 +65,6 @@ pub trait ConicKernel: Sync {
     /// How often each predicate took each path so far.
     fn counters(&self) -> Counters;
 }
+
+// The trait is object-safe: code may take `&dyn ConicKernel` as well as `K: ConicKernel`.
+const _: Option<&dyn ConicKernel> = None;
