@@ -60,17 +60,21 @@ fn rotated_needles_1e_200_cross_four_times() {
     assert_eq!(counts("slow_needles_rot.txt"), (4, 8, 6));
 }
 
+/// Centres 10⁻³²³ apart: points of different pairs differ by about that much, and none coincide,
+/// so the vertices are exactly the pairs' common points (each of degree 4).
+fn keeps_every_point_distinct(name: &str, expect: (usize, usize, usize)) {
+    assert_eq!(pair_points(name), expect.0, "{name}");
+    assert_eq!(counts(name), expect, "{name}");
+}
+
 #[test]
-fn subnormal_centre_offsets_keep_every_point_distinct() {
-    // Centres 10⁻³²³ apart: points of different pairs differ by about that much, and none
-    // coincide, so the vertices are exactly the pairs' common points (each of degree 4).
-    for (name, expect) in [
-        ("slow_subnormal_centres_3.txt", (12, 24, 14)),
-        ("slow_subnormal_centres_6.txt", (54, 108, 56)),
-    ] {
-        assert_eq!(pair_points(name), expect.0, "{name}");
-        assert_eq!(counts(name), expect, "{name}");
-    }
+fn three_ellipses_with_subnormal_centre_offsets_keep_every_point_distinct() {
+    keeps_every_point_distinct("slow_subnormal_centres_3.txt", (12, 24, 14));
+}
+
+#[test]
+fn six_ellipses_with_subnormal_centre_offsets_keep_every_point_distinct() {
+    keeps_every_point_distinct("slow_subnormal_centres_6.txt", (54, 108, 56));
 }
 
 #[test]
@@ -120,22 +124,34 @@ fn stated_truth(name: &str) -> String {
         .to_string()
 }
 
-#[test]
-fn nested_and_disjoint_pairs_far_from_the_origin_get_their_true_relation() {
-    // Centres at 2²⁰ and 2⁴⁰ with gaps of 10⁻¹¹ and 10⁻⁵: the relation each file states.
-    for name in [
-        "relation_inside_2p20.txt",
-        "relation_inside_2p40.txt",
-        "relation_outside_2p20.txt",
-        "relation_outside_2p40.txt",
-    ] {
-        let es = ellipses(name);
-        for k in [Kernel::new(), Kernel::exact_only()] {
-            let r = k.intersect_ellipses(&es[0], &es[1]).relation;
-            assert_eq!(format!("{r:?}"), stated_truth(name), "{name}");
-        }
-        assert_eq!(counts(name), (0, 2, 3), "{name}");
+/// A pair far from the origin gets the relation its file states, by both paths.
+fn gets_its_stated_relation(name: &str) {
+    let es = ellipses(name);
+    for k in [Kernel::new(), Kernel::exact_only()] {
+        let r = k.intersect_ellipses(&es[0], &es[1]).relation;
+        assert_eq!(format!("{r:?}"), stated_truth(name), "{name}");
     }
+    assert_eq!(counts(name), (0, 2, 3), "{name}");
+}
+
+#[test]
+fn nested_pair_at_2p20_with_a_1e_11_gap_is_second_inside_first() {
+    gets_its_stated_relation("relation_inside_2p20.txt");
+}
+
+#[test]
+fn nested_pair_at_2p40_with_a_3e_5_gap_is_second_inside_first() {
+    gets_its_stated_relation("relation_inside_2p40.txt");
+}
+
+#[test]
+fn disjoint_pair_at_2p20_with_a_1e_11_gap_is_disjoint() {
+    gets_its_stated_relation("relation_outside_2p20.txt");
+}
+
+#[test]
+fn disjoint_pair_at_2p40_with_a_2e_5_gap_is_disjoint() {
+    gets_its_stated_relation("relation_outside_2p40.txt");
 }
 
 #[test]
