@@ -276,7 +276,7 @@ fn through_a_vertex_and_tangent_to_an_edge() {
     assert!((p.cell_area[0] - mart).abs() < 25.0 * 2.0 * PI.powi(3) / 3.0 / 4096f64.powi(2) * 2.0);
     assert_consistent(&p);
     assert!(
-        p.counters.segment_exact > 0,
+        p.counters.exact(ptzcov::kernel::Predicate::Segment) > 0,
         "the vertex and the tangency need the exact path"
     );
 }
@@ -624,12 +624,7 @@ proptest! {
         prop_assert!((p.objective() - q.objective()).abs() <= 2.0 * fmax * bound);
     }
 
-}
 
-proptest! {
-    // Few cases: with the agents spread over up to 3·10⁶ the candidate grid has 4096² cells,
-    // which costs about a second per build in debug.
-    #![proptest_config(ProptestConfig { cases: 16, ..ProptestConfig::default() })]
 
     /// Ω and the ground positions scaled by up to 10⁶ (cameras unchanged, so the agents spread
     /// apart), some agents exactly on a vertex or an edge of Ω: no area is negative beyond

@@ -9,11 +9,11 @@
 //! the tangent points along +x (Q decreasing) and the *west* point (Q increasing), one of them
 //! t = ∞ when m₂₂ = 0.
 
-use super::exact::{self, RealAlg};
+use super::algebraic::{self, RealAlg};
 use super::fe::Fe;
 use super::param::{ExactParam, Param, key_of_t};
 use super::ring::Ring;
-use super::{Ellipse, Kernel, bump};
+use super::{Ellipse, Kernel, Predicate};
 use rug::Rational;
 use std::cmp::Ordering;
 use std::sync::OnceLock;
@@ -117,7 +117,7 @@ impl HorizontalTangents {
             }
             let q = |v: f64| Rational::from_f64(v).expect("finite matrix");
             // Q has two distinct real roots (its discriminant is 4(m₂₁² + m₂₂²) > 0).
-            let roots = exact::isolate_real_roots(&[q(-m22), q(2.0 * m21), q(m22)]);
+            let roots = algebraic::isolate_real_roots(&[q(-m22), q(2.0 * m21), q(m22)]);
             let (small, large) = (roots[0].clone(), roots[1].clone());
             ExactParam::Finite(if first { small } else { large })
         })
@@ -180,21 +180,19 @@ impl Kernel {
     fn compare_tangent(&self, t: &HorizontalTangents, east: bool, p: &Param) -> Ordering {
         let tp = t.point(east);
         let (lo, hi) = p.enclosure();
-        if !self.exact_only {
-            let decided = if tp.hi < lo {
-                Some(Ordering::Less)
-            } else if hi < tp.lo {
-                Some(Ordering::Greater)
-            } else {
-                None
-            };
-            if let Some(o) = decided {
-                bump(&self.counters.compare, false);
-                return o;
-            }
-        }
-        bump(&self.counters.compare, true);
-        t.exact(east).cmp(&p.exact_value())
+        self.decide(
+            Predicate::Compare,
+            || {
+                if tp.hi < lo {
+                    Some(Ordering::Less)
+                } else if hi < tp.lo {
+                    Some(Ordering::Greater)
+                } else {
+                    None
+                }
+            },
+            || t.exact(east).cmp(&p.exact_value()),
+        )
     }
 
     /// Which way the forward tangent of the ellipse of `t` points at its parameter `p`: east or
