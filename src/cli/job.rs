@@ -13,7 +13,7 @@ use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::fmt::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// How the simulator steps (see [`Mode`]).
@@ -268,13 +268,11 @@ pub fn objective_figure(runs: &[&Outcome]) -> Result<Vec<u8>, Failure> {
     Ok(super::drawn(line_chart(&curves, "t (s)", "H"))?.into_bytes())
 }
 
-/// Writes `files` into `dir`, creating it if needed.
-pub fn write_files<N: AsRef<Path>>(dir: &Path, files: &[(N, Vec<u8>)]) -> Result<(), Failure> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| Failure::output(format!("cannot create {}: {e}", dir.display())))?;
-    files
-        .iter()
-        .try_for_each(|(name, bytes)| super::write(&dir.join(name), bytes))
+/// Writes the folder `dir` with `files` (paths relative to it) all or nothing
+/// ([`crate::io::write_folder`]).
+pub fn write_folder(dir: &Path, files: Vec<(PathBuf, Vec<u8>)>) -> Result<(), Failure> {
+    crate::io::write_folder(dir, &files)
+        .map_err(|e| Failure::output(format!("cannot write {}: {e}", dir.display())))
 }
 
 /// The table of `runs`: case, camera, final H, covered %, H decreases, steps and seconds.

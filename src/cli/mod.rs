@@ -12,7 +12,8 @@ pub mod simulate;
 
 use crate::plot::PlotError;
 use crate::scenario::Scenario;
-use clap::{Parser, Subcommand};
+use clap::error::ErrorKind;
+use clap::{CommandFactory, FromArgMatches, Parser, Subcommand};
 use serde::Serialize;
 use std::io::Write;
 use std::path::Path;
@@ -127,14 +128,69 @@ fn print(text: &str) -> Result<(), Failure> {
         .map_err(|e| Failure::output(format!("cannot write to stdout: {e}")))
 }
 
+/// Parses `args` (the program name first). `--help` and `--version` come back as errors of
+/// their kinds; every value may start with `-` when it is a number (`--t-final -1` is a negative
+/// value, reported as such, not an unknown flag).
+pub fn parse<I, T>(args: I) -> Result<Cli, clap::Error>
+where
+    I: IntoIterator<Item = T>,
+    T: Into<std::ffi::OsString> + Clone,
+{
+    let command = Cli::command().mut_subcommands(|c| c.allow_negative_numbers(true));
+    let matches = command.try_get_matches_from(args)?;
+    Cli::from_arg_matches(&matches)
+}
+
+/// A command-line error as one line without the `error: ` prefix: clap's message with its tips
+/// and value lists folded in, and no usage block.
+///
+/// ```
+/// let e = ptzcov::cli::parse(["ptzcov", "simulate", "s.json", "--out"]).unwrap_err();
+/// assert_eq!(
+///     ptzcov::cli::one_line(&e),
+///     "a value is required for '--out <DIR>' but none was supplied"
+/// );
+/// ```
+pub fn one_line(e: &clap::Error) -> String {
+    if e.kind() == ErrorKind::DisplayHelpOnMissingArgumentOrSubcommand {
+        let names: Vec<String> = Cli::command()
+            .get_subcommands()
+            .map(|c| c.get_name().to_string())
+            .collect();
+        return format!(
+            "a command is required: one of {} (ptzcov --help lists them)",
+            names.join(", ")
+        );
+    }
+    let text = e.render().to_string();
+    let body = text.split("\n\nUsage:").next().unwrap_or(&text);
+    let body = body
+        .split("\n\nFor more information")
+        .next()
+        .unwrap_or(body);
+    let mut line = String::new();
+    for part in body.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        let part = part.strip_prefix("error: ").unwrap_or(part);
+        if !line.is_empty() {
+            let glue = line.ends_with(':') || part.starts_with('[');
+            line.push_str(if glue { " " } else { "; " });
+        }
+        line.push_str(part);
+    }
+    line
+}
+
 /// Runs the command line of this process and returns the exit code.
 pub fn run() -> i32 {
-    let cli = match Cli::try_parse() {
+    let cli = match parse(std::env::args_os()) {
         Ok(cli) => cli,
-        Err(e) => {
-            // --help and --version land here too, with exit code 0.
+        Err(e) if matches!(e.kind(), ErrorKind::DisplayHelp | ErrorKind::DisplayVersion) => {
             let _ = e.print();
-            return e.exit_code();
+            return 0;
+        }
+        Err(e) => {
+            let _ = writeln!(std::io::stderr().lock(), "error: {}", one_line(&e));
+            return EXIT_BAD_INPUT;
         }
     };
     let result = match &cli.command {

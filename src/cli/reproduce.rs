@@ -17,8 +17,9 @@ pub const CASES: [(&str, &str); 2] = [("I", "case_study_I.json"), ("II", "case_s
 /// Arguments of `ptzcov reproduce`.
 #[derive(Debug, Args)]
 pub struct ReproduceArgs {
-    /// Folder to write into (created if needed): a folder per run (I-ptz, I-downward, II-ptz,
-    /// II-downward), I-objective.svg, II-objective.svg and summary.json.
+    /// Folder to write into: a folder per run (I-ptz, I-downward, II-ptz, II-downward),
+    /// I-objective.svg, II-objective.svg and summary.json. Written all or nothing; an existing
+    /// folder is replaced only if it holds nothing but these files.
     #[arg(long, value_name = "DIR", default_value = "out")]
     pub out: PathBuf,
     /// Folder holding case_study_I.json and case_study_II.json [default: the crate's data/]
@@ -113,10 +114,13 @@ pub fn run(args: &ReproduceArgs) -> Result<(), Failure> {
         super::to_json(&summary)?.into_bytes(),
     ));
 
+    let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     for (j, o) in jobs.iter().zip(&outcomes) {
-        job::write_files(&args.out.join(j.name()), &o.files)?;
+        let folder = PathBuf::from(j.name());
+        files.extend(o.files.iter().map(|(n, b)| (folder.join(n), b.clone())));
     }
-    job::write_files(&args.out, &top)?;
+    files.extend(top.into_iter().map(|(n, b)| (n.into(), b)));
+    job::write_folder(&args.out, files)?;
     let mut text = job::table(&summary.runs);
     for (case, r) in &summary.ptz_over_downward {
         let _ = writeln!(

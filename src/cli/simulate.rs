@@ -11,8 +11,9 @@ pub struct SimulateArgs {
     /// Scenario file (.json or .toml); its `simulation` section gives dt, t_final, the gains
     /// and the tolerance.
     pub scenario: PathBuf,
-    /// Folder to write the run into (created if needed): trajectory.csv, trajectory.json,
-    /// objective.csv, final.json, summary.json, initial.svg, final.svg and objective.svg.
+    /// Folder to write the run into: trajectory.csv, trajectory.json, objective.csv, final.json,
+    /// summary.json, initial.svg, final.svg and objective.svg. Written all or nothing; an
+    /// existing folder is replaced only if it holds nothing but these files.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Mode, final time and progress bar.
@@ -27,6 +28,7 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let mut outcome = job::execute(&job, &job::progress_bar(&job, args.run.quiet))?;
     let figure = job::objective_figure(&[&outcome])?;
     outcome.files.push(("objective.svg", figure));
-    job::write_files(&args.out, &outcome.files)?;
+    let files = outcome.files.into_iter().map(|(n, b)| (n.into(), b));
+    job::write_folder(&args.out, files.collect())?;
     super::print(&job::table(&[outcome.summary.run]))
 }
