@@ -17,6 +17,7 @@
 //! ```
 
 mod error;
+pub mod ranges;
 mod text;
 mod validate;
 

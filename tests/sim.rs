@@ -125,10 +125,45 @@ fn runs_stop_when_converged_or_at_final_time() {
     let short = simulate(&s, &st, &mut |_| {});
     assert_eq!(short.stop, Stop::FinalTime);
     assert!((short.steps.last().unwrap().time - 1.0).abs() < 1e-9);
+    // Converged is decided on the velocities at a state, before stepping from it.
     st.tolerance = 1e3;
     let loose = simulate(&s, &st, &mut |_| {});
     assert_eq!(loose.stop, Stop::Converged);
-    assert_eq!(loose.steps.len(), 2);
+    assert_eq!(loose.steps.len(), 1);
+}
+
+#[test]
+fn a_tiny_step_that_leaves_the_state_unchanged_is_not_convergence() {
+    let s = load("data/case_study_I.json");
+    let mut st = settings(Mode::Fixed, 1e-19);
+    st.dt = 1e-20;
+    let run = simulate(&s, &st, &mut |_| {});
+    // dt·u is far below the states' rounding, so no state changes, yet nothing has converged.
+    assert_eq!(run.steps[1].states, run.steps[0].states);
+    assert_eq!(run.stop, Stop::FinalTime);
+    assert_eq!(run.steps.len(), 11);
+}
+
+#[test]
+fn effective_velocity_is_zero_only_against_a_limit() {
+    use ptzcov::sim::effective_velocity;
+    let mut s = load("data/case_study_I.json");
+    let up = [[0.0, 0.0, 1.0, 0.0, 0.0, 0.0]; 3];
+    let v = effective_velocity(&s, &up, 0.1);
+    assert_eq!(v[0][2], 1.0, "free: the velocity itself");
+    s.agents[0].state.z = s.agents[0].limits.z_max;
+    let v = effective_velocity(&s, &up, 0.1);
+    assert_eq!(v[0][2], 0.0, "pressed against z_max");
+    let down = [[0.0, 0.0, -1.0, 0.0, 0.0, 0.0]; 3];
+    assert_eq!(effective_velocity(&s, &down, 0.1)[0][2], -1.0);
+    // A tiny dt does not hide a velocity.
+    assert_eq!(effective_velocity(&s, &down, 1e-300)[0][2], -1.0);
+    // Pushed out of Ω across an edge, only the tangential part remains.
+    s.agents[0].state.x = 1.0;
+    s.agents[0].state.y = 0.0;
+    let out = [[0.0, -1.0, 0.0, 0.0, 0.0, 0.0]; 3];
+    let v = effective_velocity(&s, &out, 0.1);
+    assert!(v[0][0].abs() < 1e-9 && v[0][1].abs() < 1e-9, "{:?}", v[0]);
 }
 
 #[test]

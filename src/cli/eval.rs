@@ -7,6 +7,7 @@ use crate::coverage::local::local_views;
 use crate::coverage::{Loop, Partition, STATE_NAMES, Swarm, gradient, neighbors};
 use crate::kernel::{Counters, Kernel};
 use crate::plot;
+use crate::scenario::Scenario;
 use clap::{ArgGroup, Args};
 use serde::Serialize;
 use serde::ser::{SerializeMap, Serializer};
@@ -210,18 +211,35 @@ impl EvalReport {
     }
 }
 
+/// The partition of `swarm` and its boundary loops, with the kernel that built them.
+fn partition_of(swarm: &Swarm) -> (Kernel, Partition, Vec<Loop>) {
+    let kernel = Kernel::new();
+    let partition = Partition::new(swarm, &kernel);
+    let loops = partition.loops(&kernel);
+    (kernel, partition, loops)
+}
+
+/// The JSON report of `eval` for a validated scenario, refused if a number in it is not finite.
+pub fn report_json(scenario: &Scenario) -> Result<String, Failure> {
+    let (kernel, partition, loops) = partition_of(&scenario.swarm);
+    super::finite_json(&EvalReport::new(
+        &scenario.swarm,
+        &partition,
+        &loops,
+        &kernel,
+    ))
+}
+
 /// Runs `eval`: validates the scenario, computes the partition once, writes the drawing
 /// (atomically), then prints the JSON. Nothing is printed or written unless everything before
 /// it succeeded.
 pub fn run(args: &EvalArgs) -> Result<(), Failure> {
     let scenario = super::load(&args.scenario)?;
     let swarm = &scenario.swarm;
-    let kernel = Kernel::new();
-    let partition = Partition::new(swarm, &kernel);
-    let loops = partition.loops(&kernel);
+    let (kernel, partition, loops) = partition_of(swarm);
     let json = if args.json {
         let report = EvalReport::new(swarm, &partition, &loops, &kernel);
-        Some(super::to_json(&report)?)
+        Some(super::finite_json(&report)?)
     } else {
         None
     };
@@ -233,4 +251,54 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
         Some(text) => super::print(&text),
         None => Ok(()),
     }
+}
+
+/// Checks the invariants of an `eval --json` report: every number finite (no `null`), every
+/// area ≥ 0 and the cell, common and neutral areas adding up to `region_area`, both up to
+/// 10⁻¹² of |Ω| (the rounding of the boundary integrals). The fuzz target and the mutation test
+/// of scenarios use it.
+///
+/// ```
+/// use ptzcov::cli::eval::check_report;
+/// let ok = r#"{"H": 0.5, "region_area": 4.0, "neutral_area": 3.0, "covered_area": 1.0,
+///              "agents": [{"cell_area": 1.0}], "common_regions": []}"#;
+/// assert_eq!(check_report(ok), Ok(()));
+/// let bad = ok.replace("3.0", "-3.0");
+/// assert!(check_report(&bad).unwrap_err().contains("neutral_area"));
+/// ```
+pub fn check_report(text: &str) -> Result<(), String> {
+    let v: serde_json::Value = serde_json::from_str(text).map_err(|e| format!("not JSON: {e}"))?;
+    if let Some(path) = super::first_null(&v, "") {
+        return Err(format!("{path} is null"));
+    }
+    let num = |x: &serde_json::Value, what: &str| {
+        x.as_f64().ok_or_else(|| format!("{what} is not a number"))
+    };
+    let region = num(&v["region_area"], "region_area")?;
+    let slack = 1e-12 * region;
+    let mut areas = vec![(
+        "neutral_area".to_string(),
+        num(&v["neutral_area"], "neutral_area")?,
+    )];
+    let list = |key: &str| v[key].as_array().cloned().unwrap_or_default();
+    for (i, a) in list("agents").iter().enumerate() {
+        areas.push((
+            format!("agents[{i}].cell_area"),
+            num(&a["cell_area"], "cell_area")?,
+        ));
+    }
+    for (k, c) in list("common_regions").iter().enumerate() {
+        areas.push((
+            format!("common_regions[{k}].area"),
+            num(&c["area"], "area")?,
+        ));
+    }
+    if let Some((name, a)) = areas.iter().find(|(_, a)| *a < -slack) {
+        return Err(format!("{name} = {a:e} is negative (|Ω| = {region:e})"));
+    }
+    let sum: f64 = areas.iter().map(|(_, a)| a).sum();
+    if !((sum - region).abs() <= slack) {
+        return Err(format!("the areas add up to {sum:e}, not |Ω| = {region:e}"));
+    }
+    Ok(())
 }

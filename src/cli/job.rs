@@ -8,7 +8,7 @@ use crate::kernel::{Counters, Kernel};
 use crate::plot::Style;
 use crate::plot::chart::{Series, line_chart};
 use crate::scenario::Scenario;
-use crate::sim::{Mode, Settings, Stop, simulate};
+use crate::sim::{Mode, Settings, Step, Stop, simulate};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
@@ -61,16 +61,26 @@ pub struct Job {
 }
 
 impl Job {
-    /// The job for `scenario` with `options`.
-    pub fn new(case: Option<&'static str>, scenario: Scenario, options: &RunOptions) -> Self {
+    /// The job for `scenario` with `options`; fails if `--t-final` asks for more steps of the
+    /// scenario's dt than a run supports.
+    pub fn new(
+        case: Option<&'static str>,
+        scenario: Scenario,
+        options: &RunOptions,
+    ) -> Result<Self, Failure> {
         let mut s = scenario.simulation;
-        s.t_final = options.t_final.unwrap_or(s.t_final);
+        if let Some(t_final) = options.t_final {
+            crate::sim::check_time_step(s.dt, t_final).map_err(|e| {
+                Failure::bad_input(vec![format!("--t-final: with simulation.dt = {e}")])
+            })?;
+            s.t_final = t_final;
+        }
         let settings = Settings::from_scenario(&s, options.mode.into());
-        Job {
+        Ok(Job {
             case,
             scenario,
             settings,
-        }
+        })
     }
 
     /// `<case>-<camera>`, e.g. `I-ptz`, or just the camera.
@@ -198,6 +208,18 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
         (Some(first), Some(last)) => (first, last),
         _ => return Err(Failure::output("the simulation recorded nothing".into())),
     };
+    let finite = |s: &Step| {
+        let numbers = [s.time, s.objective, s.covered_area, s.step_length];
+        let states = s.states.iter().flat_map(|a| a.to_array());
+        numbers.into_iter().chain(states).all(f64::is_finite)
+    };
+    if let Some(bad) = run.steps.iter().find(|s| !finite(s)) {
+        return Err(Failure::bad_input(vec![format!(
+            "the run reached a state or H that is not finite at t = {}: the scenario is outside \
+             the range the model can be evaluated in (please report it, with the scenario)",
+            bad.time
+        )]));
+    }
     let trajectory = Trajectory::of(&run.steps);
     let (initial, initial_p) = at_states(swarm, &first.states);
     let (fin, final_p) = at_states(swarm, &last.states);
@@ -232,7 +254,7 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
         ("trajectory.json", (trajectory_json + "\n").into_bytes()),
         ("objective.csv", objective_csv(&run.steps).into_bytes()),
         ("final.json", final_file.into_bytes()),
-        ("summary.json", super::to_json(&summary)?.into_bytes()),
+        ("summary.json", super::finite_json(&summary)?.into_bytes()),
         ("initial.svg", figure(&initial, &initial_p, &[])?),
         (
             "final.svg",

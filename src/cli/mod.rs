@@ -120,6 +120,42 @@ fn to_json(value: &impl Serialize) -> Result<String, Failure> {
         .map_err(|e| Failure::output(format!("cannot format the report: {e}")))
 }
 
+/// The path of the first `null` in `v` (a number that was not finite), e.g. `agents[0].quality`.
+fn first_null(v: &serde_json::Value, path: &str) -> Option<String> {
+    use serde_json::Value;
+    match v {
+        Value::Null => Some(path.to_string()),
+        Value::Array(items) => items
+            .iter()
+            .enumerate()
+            .find_map(|(i, x)| first_null(x, &format!("{path}[{i}]"))),
+        Value::Object(map) => map.iter().find_map(|(k, x)| {
+            let p = if path.is_empty() {
+                k.clone()
+            } else {
+                format!("{path}.{k}")
+            };
+            first_null(x, &p)
+        }),
+        _ => None,
+    }
+}
+
+/// `value` as pretty JSON, refused if a number in it is not finite (serde_json would write
+/// `null`): validation's supported ranges are meant to rule that out, and this is the check
+/// that they did.
+fn finite_json(value: &impl Serialize) -> Result<String, Failure> {
+    let tree = serde_json::to_value(value)
+        .map_err(|e| Failure::output(format!("cannot format the report: {e}")))?;
+    match first_null(&tree, "") {
+        Some(path) => Err(Failure::bad_input(vec![format!(
+            "{path} is not a finite number: the scenario is outside the range the model can be \
+             evaluated in (please report it, with the scenario)"
+        )])),
+        None => to_json(value),
+    }
+}
+
 /// Writes `text` to stdout.
 fn print(text: &str) -> Result<(), Failure> {
     std::io::stdout()

@@ -70,8 +70,8 @@ fn jobs(data: &Path, options: &RunOptions) -> Result<Vec<Job>, Failure> {
         match crate::io::load_scenario(&path) {
             Ok(ptz) => {
                 let down = downward(&ptz)?;
-                jobs.push(Job::new(Some(case), ptz, options));
-                jobs.push(Job::new(Some(case), down, options));
+                jobs.push(Job::new(Some(case), ptz, options)?);
+                jobs.push(Job::new(Some(case), down, options)?);
             }
             // Problems with the file as a whole name it already.
             Err(e) => problems.extend(e.problems.iter().map(|p| {
@@ -111,7 +111,7 @@ pub fn run(args: &ReproduceArgs) -> Result<(), Failure> {
     };
     top.push((
         "summary.json".into(),
-        super::to_json(&summary)?.into_bytes(),
+        super::finite_json(&summary)?.into_bytes(),
     ));
 
     let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();

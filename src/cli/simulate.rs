@@ -24,7 +24,7 @@ pub struct SimulateArgs {
 /// Runs `simulate`: validates the scenario, simulates, makes every file, then writes them and
 /// prints the one-row table.
 pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
-    let job = Job::new(None, super::load(&args.scenario)?, &args.run);
+    let job = Job::new(None, super::load(&args.scenario)?, &args.run)?;
     let mut outcome = job::execute(&job, &job::progress_bar(&job, args.run.quiet))?;
     let figure = job::objective_figure(&[&outcome])?;
     outcome.files.push(("objective.svg", figure));

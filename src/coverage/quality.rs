@@ -28,25 +28,35 @@ pub struct PaperQuality;
 
 /// Eq. (13): p(x; x_min, x_max) = ((x − x_min)² − (x_max − x_min)²)² / (x_max − x_min)⁴, with
 /// p(x_min) = 1 and p(x_max) = 0. When x_min = x_max the range is a single value and p ≡ 1.
+///
+/// Evaluated as (t² − 1)² with t = (x − x_min)/(x_max − x_min): no fourth power of the width,
+/// so p is finite for every width, however small or large (|t| ≤ 1 within the limits).
+///
+/// ```
+/// use ptzcov::coverage::quality::p;
+/// assert_eq!(p(0.0, 0.0, 1e-300), 1.0); // the fourth power 1e-1200 would underflow
+/// assert_eq!(p(1e-300, 0.0, 1e-300), 0.0);
+/// assert_eq!(p(0.5, 0.0, 1.0), 0.5625);
+/// ```
 pub fn p(x: f64, x_min: f64, x_max: f64) -> f64 {
     let w = x_max - x_min;
     if w == 0.0 {
         return 1.0;
     }
-    let d = x - x_min;
-    let g = (d * d - w * w) / (w * w);
+    let t = (x - x_min) / w;
+    let g = t * t - 1.0;
     g * g
 }
 
-/// dp/dx = 4 (x − x_min)((x − x_min)² − w²)/w⁴ with w = x_max − x_min (0 when w = 0).
+/// dp/dx = 4 (x − x_min)((x − x_min)² − w²)/w⁴ = 4t(t² − 1)/w with w = x_max − x_min and
+/// t = (x − x_min)/w (0 when w = 0). Within the limits |dp/dx| ≤ 8/(3√3·w) ≈ 1.54/w.
 pub fn dp(x: f64, x_min: f64, x_max: f64) -> f64 {
     let w = x_max - x_min;
     if w == 0.0 {
         return 0.0;
     }
-    let d = x - x_min;
-    let w2 = w * w;
-    4.0 * d * (d * d - w2) / (w2 * w2)
+    let t = (x - x_min) / w;
+    4.0 * t * (t * t - 1.0) / w
 }
 
 impl QualityFunction for PaperQuality {

@@ -25,14 +25,20 @@ pub struct Series<'a> {
     pub style: Style,
 }
 
-/// Round tick positions covering `[lo, hi]`: a step of 1, 2 or 5 times a power of ten giving
-/// about five intervals, the range widened to whole steps; also the decimals a label needs.
-fn ticks(lo: f64, hi: f64) -> (Vec<f64>, usize) {
+/// Tick positions covering `[lo, hi]` with their labels: a round step of 1, 2 or 5 times a power
+/// of ten giving about five intervals, the range widened to whole steps. A flat range is widened
+/// around its value. Where no round step exists in floating point (a range of a few subnormal
+/// numbers, or one too wide to subtract) the ticks are the two ends.
+fn ticks(lo: f64, hi: f64) -> Vec<(f64, String)> {
     let (lo, hi) = if hi > lo {
         (lo, hi)
     } else {
-        // A flat curve: a range around it.
-        let pad = if lo == 0.0 { 1.0 } else { 0.1 * lo.abs() };
+        // A flat curve: a range around it (|lo| itself where a tenth of it underflows).
+        let pad = match 0.1 * lo.abs() {
+            _ if lo == 0.0 => 1.0,
+            p if p > 0.0 => p,
+            _ => lo.abs(),
+        };
         (lo - pad, hi + pad)
     };
     let raw = (hi - lo) / 5.0;
@@ -42,9 +48,36 @@ fn ticks(lo: f64, hi: f64) -> (Vec<f64>, usize) {
         .map(|m| m * power)
         .find(|&s| s >= raw)
         .unwrap_or(10.0 * power);
-    let (first, last) = ((lo / step).floor() as i64, (hi / step).ceil() as i64);
+    let (first, last) = ((lo / step).floor(), (hi / step).ceil());
+    let round = power.is_normal() && step.is_finite() && (last - first) <= 20.0;
+    if !round {
+        return vec![(lo, exponent_label(lo)), (hi, exponent_label(hi))];
+    }
     let decimals = (-step.log10().floor()).max(0.0) as usize;
-    ((first..=last).map(|k| k as f64 * step).collect(), decimals)
+    let at = |k: f64| k * step;
+    let tick = |v: f64| {
+        let text = if decimals > 6 || v.abs() >= 1e9 {
+            exponent_label(v)
+        } else {
+            label(v, decimals)
+        };
+        (v, text)
+    };
+    (first as i64..=last as i64)
+        .map(|k| tick(at(k as f64)))
+        .collect()
+}
+
+/// `v` in exponent form with at most four significant digits, e.g. `2.5e-7`.
+fn exponent_label(v: f64) -> String {
+    let s = format!("{v:.3e}");
+    match s.split_once('e') {
+        Some((m, e)) if m.contains('.') => {
+            let m = m.trim_end_matches('0').trim_end_matches('.');
+            format!("{m}e{e}")
+        }
+        _ => s,
+    }
 }
 
 /// `v` with `decimals` decimals, never `-0`.
@@ -89,42 +122,38 @@ fn range(values: impl Iterator<Item = f64>) -> Result<[f64; 2], PlotError> {
 /// ```
 pub fn line_chart(series: &[Series], x_label: &str, y_label: &str) -> Result<String, PlotError> {
     let points = || series.iter().flat_map(|s| s.points.iter());
-    let (xs, x_dec) = {
+    let xs = {
         let [lo, hi] = range(points().map(|p| p[0]))?;
         ticks(lo, hi)
     };
-    let (ys, y_dec) = {
+    let ys = {
         let [lo, hi] = range(points().map(|p| p[1]))?;
         ticks(lo, hi)
     };
-    let [x0, x1] = [xs[0], xs[xs.len() - 1]];
-    let [y0, y1] = [ys[0], ys[ys.len() - 1]];
+    let [x0, x1] = [xs[0].0, xs[xs.len() - 1].0];
+    let [y0, y1] = [ys[0].0, ys[ys.len() - 1].0];
     let [left, bottom, right, top] = PLOT;
-    let px = |x: f64| left + (x - x0) / (x1 - x0) * (right - left);
-    let py = |y: f64| bottom + (y - y0) / (y1 - y0) * (top - bottom);
+    // Halved so that neither difference overflows, whatever the range.
+    let fraction = |v: f64, a: f64, b: f64| (0.5 * v - 0.5 * a) / (0.5 * b - 0.5 * a);
+    let px = |x: f64| left + fraction(x, x0, x1) * (right - left);
+    let py = |y: f64| bottom + fraction(y, y0, y1) * (top - bottom);
 
     // A world box in pixels (y up) 20 px smaller than the chart: the canvas adds a 10 px margin.
     let mut c = SvgCanvas::new([0.0, 0.0, SIZE_PX[0] - 20.0, SIZE_PX[1] - 20.0], SIZE_PX[0])?;
     let axis = Style::stroke("black", 1.0);
     let frame = [[left, bottom], [right, bottom], [right, top], [left, top]];
     c.polygon(&frame, &axis);
-    for &x in &xs {
-        let at = px(x);
+    for (x, text) in &xs {
+        let at = px(*x);
         c.polyline(&[[at, bottom], [at, bottom - TICK_PX]], &axis);
-        let text = label(x, x_dec);
-        c.text_anchored(
-            [at, bottom - TICK_PX - FONT_PX],
-            FONT_PX,
-            &text,
-            Anchor::Middle,
-        );
+        let base = [at, bottom - TICK_PX - FONT_PX];
+        c.text_anchored(base, FONT_PX, text, Anchor::Middle);
     }
-    for &y in &ys {
-        let at = py(y);
+    for (y, text) in &ys {
+        let at = py(*y);
         c.polyline(&[[left, at], [left - TICK_PX, at]], &axis);
-        let text = label(y, y_dec);
         let base = [left - TICK_PX - 3.0, at - FONT_PX / 3.0];
-        c.text_anchored(base, FONT_PX, &text, Anchor::End);
+        c.text_anchored(base, FONT_PX, text, Anchor::End);
     }
     let x_axis_label = [(left + right) / 2.0, bottom - TICK_PX - 2.5 * FONT_PX];
     c.text_anchored(x_axis_label, FONT_PX, x_label, Anchor::Middle);
@@ -156,17 +185,40 @@ pub fn line_chart(series: &[Series], x_label: &str, y_label: &str) -> Result<Str
 mod tests {
     use super::*;
 
+    fn positions(t: &[(f64, String)]) -> Vec<f64> {
+        t.iter().map(|(v, _)| *v).collect()
+    }
+
     #[test]
     fn ticks_are_round_and_cover_the_range() {
-        assert_eq!(ticks(0.0, 60.0).0, [0.0, 20.0, 40.0, 60.0]);
-        assert_eq!(ticks(0.0, 2.0).0, [0.0, 0.5, 1.0, 1.5, 2.0]);
-        let (t, d) = ticks(0.31, 1.47);
-        assert_eq!(d, 1);
-        assert!(t[0] <= 0.31 && *t.last().unwrap() >= 1.47 && t.len() <= 8);
-        let (flat, _) = ticks(2.0, 2.0);
+        assert_eq!(positions(&ticks(0.0, 60.0)), [0.0, 20.0, 40.0, 60.0]);
+        assert_eq!(positions(&ticks(0.0, 2.0)), [0.0, 0.5, 1.0, 1.5, 2.0]);
+        let t = ticks(0.31, 1.47);
+        assert_eq!(t[1].1, "0.5");
+        assert!(t[0].0 <= 0.31 && t.last().unwrap().0 >= 1.47 && t.len() <= 8);
+        let flat = positions(&ticks(2.0, 2.0));
         assert!(flat[0] < 2.0 && *flat.last().unwrap() > 2.0);
         assert_eq!(label(-0.0001, 2), "0.00");
         assert_eq!(label(-1.5, 1), "-1.5");
+    }
+
+    #[test]
+    fn ticks_of_extreme_ranges_are_finite_and_labelled() {
+        for (lo, hi) in [
+            (1e-323, 1e-323),
+            (0.0, 5e-324),
+            (1e-310, 3e-310),
+            (-1.7e308, 1.7e308),
+            (1e300, 1e300),
+            (0.0, 1e-7),
+        ] {
+            let t = ticks(lo, hi);
+            assert!(t.len() >= 2 && t[0].0 <= lo && t.last().unwrap().0 >= hi);
+            assert!(t.iter().all(|(v, s)| v.is_finite() && !s.is_empty()));
+            assert!(t.windows(2).all(|w| w[0].0 < w[1].0), "{lo} {hi}: {t:?}");
+        }
+        assert_eq!(ticks(0.0, 1e-7)[1].1, "2e-8");
+        assert_eq!(exponent_label(2.5e-324), "4.941e-324");
     }
 
     #[test]

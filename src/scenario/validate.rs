@@ -1,7 +1,8 @@
 //! Validation: every problem of a [`ScenarioFile`], one message each, then the [`Scenario`].
 //!
 //! A field is compared with its limits only when the limits themselves are finite and consistent,
-//! so one mistake gives one message.
+//! so one mistake gives one message; the supported ranges ([`super::ranges`]) are checked once
+//! every field is valid on its own.
 
 use super::SimulationSettings;
 use super::{AgentSpec, DensityKind, DensitySpec, Problem, ScenarioError, ScenarioFile};
@@ -69,6 +70,10 @@ impl ScenarioFile {
         for (i, a) in self.agents.iter().enumerate() {
             agent(i, a, self.camera, region.as_ref(), &mut problems);
         }
+        // The supported ranges, once every field is valid on its own (so they add no cascade).
+        if let (Some(region), true) = (&region, problems.0.is_empty()) {
+            problems.0.extend(super::ranges::model(self, region));
+        }
         match region {
             Some(region) if problems.0.is_empty() => {
                 let agents = self.agents.iter().map(|a| Agent {
@@ -89,9 +94,15 @@ impl ScenarioFile {
         }
     }
 
-    /// Ω, unless a vertex is non-finite (reported already) or the polygon is invalid.
+    /// Ω, unless a vertex is non-finite (reported already), beyond the supported range, or the
+    /// polygon is invalid.
     fn region(&self, problems: &mut Problems) -> Option<Region> {
         if self.region.iter().flatten().any(|v| !v.is_finite()) {
+            return None;
+        }
+        let beyond = super::ranges::region_coordinates(self);
+        if !beyond.is_empty() {
+            problems.0.extend(beyond);
             return None;
         }
         Region::new(self.region.clone())
@@ -136,8 +147,12 @@ fn density(d: &DensitySpec, problems: &mut Problems) -> Arc<dyn Density> {
 }
 
 fn simulation(s: &SimulationSettings, problems: &mut Problems) {
-    problems.positive("simulation.dt", s.dt);
-    problems.non_negative("simulation.t_final", s.t_final);
+    let dt_ok = problems.positive("simulation.dt", s.dt);
+    if problems.non_negative("simulation.t_final", s.t_final) && dt_ok {
+        if let Err(e) = crate::sim::check_time_step(s.dt, s.t_final) {
+            problems.push("simulation.dt", e);
+        }
+    }
     let g = &s.gains;
     for (name, v) in [
         ("q", g.q),

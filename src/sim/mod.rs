@@ -36,7 +36,8 @@ pub struct Settings {
     pub t_final: f64,
     /// Gains K for the inputs (q, z, θ, h, δ).
     pub gains: [f64; 5],
-    /// Stop when every component of the effective velocity is below this.
+    /// Stop when every component of the effective velocity (see [`effective_velocity`]) is below
+    /// this.
     pub tolerance: f64,
     /// Stepping mode.
     pub mode: Mode,
@@ -46,12 +47,37 @@ pub struct Settings {
     pub max_steps: usize,
 }
 
+/// The most steps of `dt` a run may need to reach its final time: with the 30 halvings of
+/// monotone mode a step is still more than 2⁻⁵² of the time reached, so time always advances.
+pub const MAX_NOMINAL_STEPS: f64 = 1e6;
+
+/// Checks that a run of `t_final` in steps of `dt` (both positive and finite) needs at most
+/// [`MAX_NOMINAL_STEPS`] steps, which also means that time advances by every step (t + dt = t
+/// needs dt below 2⁻⁵³·t, i.e. about 10¹⁶ steps); otherwise says why not.
+///
+/// ```
+/// assert!(ptzcov::sim::check_time_step(0.1, 60.0).is_ok());
+/// let e = ptzcov::sim::check_time_step(1e-20, 0.5).unwrap_err();
+/// assert_eq!(e, "1e-20 s gives 5e19 steps to t_final = 0.5 s; supported: at most 1e6 steps, here dt ≥ 5e-7 s");
+/// ```
+pub fn check_time_step(dt: f64, t_final: f64) -> Result<(), String> {
+    let steps = t_final / dt;
+    if steps > MAX_NOMINAL_STEPS {
+        return Err(format!(
+            "{dt:e} s gives {steps:.0e} steps to t_final = {t_final} s; supported: at most \
+             {MAX_NOMINAL_STEPS:e} steps, here dt ≥ {:e} s",
+            t_final / MAX_NOMINAL_STEPS
+        ));
+    }
+    Ok(())
+}
+
 impl Settings {
     /// The settings of a scenario file's `simulation` section, stepping in `mode`. The step cap
     /// is 50 nominal runs' worth of steps, enough for backtracking to shorten most of them.
     pub fn from_scenario(s: &crate::scenario::SimulationSettings, mode: Mode) -> Settings {
         let g = &s.gains;
-        let nominal = (s.t_final / s.dt).ceil().min(1e7) as usize;
+        let nominal = (s.t_final / s.dt).ceil().min(MAX_NOMINAL_STEPS) as usize;
         Settings {
             dt: s.dt,
             t_final: s.t_final,
@@ -84,7 +110,8 @@ pub struct Step {
 pub enum Stop {
     /// Reached `t_final`.
     FinalTime,
-    /// Every velocity component fell below the tolerance.
+    /// Every component of the effective velocity fell below the tolerance: the state has
+    /// stopped changing.
     Converged,
     /// Monotone mode found no step that does not decrease H.
     NoAscent,
@@ -144,24 +171,60 @@ pub fn project_to_region(region: &Region, p: [f64; 2]) -> [f64; 2] {
     q
 }
 
-/// The state after moving with velocity `u` for `alpha`, with the constraints kept: z and δ
-/// saturated to their ranges, h to (−h_max, h_max) by a margin of 10⁻⁹·h_max, q projected onto Ω.
+/// One agent's state after moving with velocity `v` for `alpha`, with the constraints kept: z
+/// and δ saturated to their ranges, h to (−h_max, h_max) by a margin of 10⁻⁹·h_max, q projected
+/// onto Ω.
+fn advance_agent(
+    region: &Region,
+    a: &crate::coverage::Agent,
+    v: &[f64; 6],
+    alpha: f64,
+) -> [f64; 6] {
+    let s = a.state.to_array();
+    let mut x: [f64; 6] = std::array::from_fn(|k| s[k] + alpha * v[k]);
+    let l = &a.limits;
+    let q = project_to_region(region, [x[0], x[1]]);
+    (x[0], x[1]) = (q[0], q[1]);
+    x[2] = x[2].clamp(l.z_min, l.z_max);
+    let h_lim = l.h_max * (1.0 - 1e-9);
+    x[4] = x[4].clamp(-h_lim, h_lim);
+    x[5] = x[5].clamp(l.delta_min, l.delta_max);
+    x
+}
+
+/// Every agent's state after moving with velocity `u` for `alpha` ([`advance_agent`]).
 fn advance(swarm: &Swarm, u: &[[f64; 6]], alpha: f64) -> Vec<AgentState> {
+    swarm
+        .agents
+        .iter()
+        .zip(u)
+        .map(|(a, v)| AgentState::from_array(advance_agent(&swarm.region, a, v, alpha)))
+        .collect()
+}
+
+/// The velocity the constraints let through: each input `u` as it is where a step of `dt` keeps
+/// the state within its limits (q in Ω, z and δ in range, |h| inside its margin), else the
+/// constrained displacement of that step over `dt` (0 for a state pressed against its limit).
+/// It does not depend on whether `dt·u` changes the state in floating point, so a tiny step
+/// never looks like convergence.
+pub fn effective_velocity(swarm: &Swarm, u: &[[f64; 6]], dt: f64) -> Vec<[f64; 6]> {
     swarm
         .agents
         .iter()
         .zip(u)
         .map(|(a, v)| {
             let s = a.state.to_array();
-            let mut x: [f64; 6] = std::array::from_fn(|k| s[k] + alpha * v[k]);
-            let l = &a.limits;
-            let q = project_to_region(&swarm.region, [x[0], x[1]]);
-            (x[0], x[1]) = (q[0], q[1]);
-            x[2] = x[2].clamp(l.z_min, l.z_max);
-            let h_lim = l.h_max * (1.0 - 1e-9);
-            x[4] = x[4].clamp(-h_lim, h_lim);
-            x[5] = x[5].clamp(l.delta_min, l.delta_max);
-            AgentState::from_array(x)
+            let moved = advance_agent(&swarm.region, a, v, dt);
+            let free: [f64; 6] = std::array::from_fn(|k| s[k] + dt * v[k]);
+            let q_free = moved[0] == free[0] && moved[1] == free[1];
+            std::array::from_fn(|k| {
+                let unconstrained = if k < 2 { q_free } else { moved[k] == free[k] };
+                if unconstrained {
+                    v[k]
+                } else {
+                    (moved[k] - s[k]) / dt
+                }
+            })
         })
         .collect()
 }
@@ -210,13 +273,21 @@ pub fn simulate(swarm: &Swarm, settings: &Settings, progress: &mut dyn FnMut(f64
     let mut steps = vec![record(&current, &part, 0.0, 0.0)];
     let (mut t, mut h_decreases, mut rejected) = (0.0, 0, 0);
     let stop = loop {
-        if t >= settings.t_final - 1e-12 * settings.t_final.max(1.0) {
+        let u = control(&current, &part, &settings.gains);
+        let still = effective_velocity(&current, &u, settings.dt)
+            .iter()
+            .flatten()
+            .all(|v| v.abs() < settings.tolerance);
+        if still {
+            break Stop::Converged;
+        }
+        // Within a hair of t_final (accumulated rounding of t), the run has reached it.
+        if settings.t_final - t <= 1e-9 * settings.dt {
             break Stop::FinalTime;
         }
         if steps.len() > settings.max_steps {
             break Stop::StepLimit;
         }
-        let u = control(&current, &part, &settings.gains);
         let mut alpha = settings.dt.min(settings.t_final - t);
         let mut tries = 0;
         let (next, next_part) = loop {
@@ -235,10 +306,6 @@ pub fn simulate(swarm: &Swarm, settings: &Settings, progress: &mut dyn FnMut(f64
         let Some(next) = next else {
             break Stop::NoAscent;
         };
-        let converged = next.agents.iter().zip(&current.agents).all(|(a, b)| {
-            let (x, y) = (a.state.to_array(), b.state.to_array());
-            (0..6).all(|k| ((x[k] - y[k]) / alpha).abs() < settings.tolerance)
-        });
         if next_part.objective() < part.objective() {
             h_decreases += 1;
         }
@@ -247,9 +314,6 @@ pub fn simulate(swarm: &Swarm, settings: &Settings, progress: &mut dyn FnMut(f64
         part = next_part;
         steps.push(record(&current, &part, t, alpha));
         progress(t);
-        if converged {
-            break Stop::Converged;
-        }
     };
     Run {
         steps,

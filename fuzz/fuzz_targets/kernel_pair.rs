@@ -1,0 +1,33 @@
+//! The kernel's pair intersection on arbitrary finite doubles: the filtered kernel must agree
+//! with `Kernel::exact_only()` on the relation and on the number and multiplicities of the
+//! common points, in both argument orders.
+#![no_main]
+
+mod common;
+
+use arbitrary::Unstructured;
+use libfuzzer_sys::fuzz_target;
+use ptzcov::kernel::{Ellipse, EllipseIntersection, Kernel};
+
+fn ellipse(u: &mut Unstructured) -> arbitrary::Result<Option<Ellipse>> {
+    let [cx, cy, m11, m12, m21, m22] = common::doubles::<6>(u)?;
+    Ok(Ellipse::new([cx, cy], [[m11, m12], [m21, m22]]).ok())
+}
+
+fn multiplicities(x: &EllipseIntersection) -> Vec<u8> {
+    x.points.iter().map(|p| p.multiplicity).collect()
+}
+
+fuzz_target!(|data: &[u8]| {
+    let mut u = Unstructured::new(data);
+    let (Ok(Some(a)), Ok(Some(b))) = (ellipse(&mut u), ellipse(&mut u)) else {
+        return;
+    };
+    let (fast, exact) = (Kernel::new(), Kernel::exact_only());
+    for (p, q) in [(&a, &b), (&b, &a)] {
+        let f = fast.intersect_ellipses(p, q);
+        let e = exact.intersect_ellipses(p, q);
+        assert_eq!(f.relation, e.relation, "{p:?} {q:?}");
+        assert_eq!(multiplicities(&f), multiplicities(&e), "{p:?} {q:?}");
+    }
+});
