@@ -199,3 +199,82 @@ fn ptz_beats_downward_in_both_case_studies() {
         assert!(ptz > down, "{path}: PTZ {ptz} vs downward {down}");
     }
 }
+
+/// The gradient of H at `swarm` as one vector over the agents' states.
+fn flat_gradient(swarm: &Swarm) -> Vec<f64> {
+    let p = ptzcov::coverage::Partition::new(swarm, &ptzcov::kernel::Kernel::new());
+    ptzcov::coverage::gradient(&p, swarm)
+        .iter()
+        .flat_map(|g| g.value)
+        .collect()
+}
+
+/// The most negative eigenvalue of K^½·∇²H·K^½ at the states of `swarm`, over the components
+/// the control law moves freely there (not those of a camera that lacks them, nor a state
+/// pressed against its limit); ∇²H by central differences (step 1e-6) of the analytic gradient.
+fn stiffest_curvature(swarm: &Swarm, gains: &[f64; 5]) -> f64 {
+    let k6 = [gains[0], gains[0], gains[1], gains[2], gains[3], gains[4]];
+    let active = swarm.camera.active();
+    let g = flat_gradient(swarm);
+    let u: Vec<[f64; 6]> = g
+        .chunks(6)
+        .map(|c| std::array::from_fn(|k| if active[k] { k6[k] * c[k] } else { 0.0 }))
+        .collect();
+    let v = ptzcov::sim::effective_velocity(swarm, &u, 0.1);
+    let free: Vec<usize> = (0..g.len())
+        .filter(|&j| active[j % 6] && k6[j % 6] > 0.0 && v[j / 6][j % 6] == u[j / 6][j % 6])
+        .collect();
+    let eps = 1e-6;
+    let n = free.len();
+    let mut m = nalgebra::DMatrix::<f64>::zeros(n, n);
+    for (c, &j) in free.iter().enumerate() {
+        let at = |sign: f64| {
+            let mut s = swarm.clone();
+            let mut x = s.agents[j / 6].state.to_array();
+            x[j % 6] += sign * eps;
+            s.agents[j / 6].state = ptzcov::coverage::AgentState::from_array(x);
+            flat_gradient(&s)
+        };
+        let (plus, minus) = (at(1.0), at(-1.0));
+        for (r, &i) in free.iter().enumerate() {
+            let d = (plus[i] - minus[i]) / (2.0 * eps);
+            m[(r, c)] = (k6[i % 6] * k6[j % 6]).sqrt() * d;
+        }
+    }
+    let sym = (&m + m.transpose()) * 0.5;
+    sym.symmetric_eigen().eigenvalues.min()
+}
+
+/// Why fixed mode decreases H: explicit Euler on ẋ = K∇H is stable only while
+/// dt < 2/|λ| for the most negative eigenvalue λ of K^½∇²H K^½ along the run. Prints λ and the
+/// limit for the case studies' PTZ runs (monotone, to convergence, 40 states each) and checks
+/// that the shipped dt = 0.1 is beyond it, as the fixed runs' decreases say. About a minute in
+/// release: `cargo test --release --test sim -- --ignored --nocapture stability`.
+#[test]
+#[ignore]
+fn fixed_steps_of_the_case_studies_are_beyond_the_stability_limit() {
+    for path in ["data/case_study_I.json", "data/case_study_II.json"] {
+        let sc = ptzcov::io::load_scenario(std::path::Path::new(path)).unwrap();
+        let st = Settings::from_scenario(&sc.simulation, Mode::Monotone);
+        let run = simulate(&sc.swarm, &st, &mut |_| {});
+        let stride = (run.steps.len() / 40).max(1);
+        let (mut worst, mut at) = (0.0f64, 0.0);
+        for step in run.steps.iter().step_by(stride) {
+            let mut s = sc.swarm.clone();
+            for (a, x) in s.agents.iter_mut().zip(&step.states) {
+                a.state = *x;
+            }
+            let lambda = stiffest_curvature(&s, &st.gains);
+            if lambda < worst {
+                (worst, at) = (lambda, step.time);
+            }
+        }
+        let limit = 2.0 / worst.abs();
+        println!(
+            "{path}: most negative curvature λ = {worst:.4} (at t = {at:.2} s): explicit steps \
+             are stable for dt < 2/|λ| = {limit:.4} s; shipped dt = {}",
+            sc.simulation.dt
+        );
+        assert!(worst < 0.0 && sc.simulation.dt > limit);
+    }
+}

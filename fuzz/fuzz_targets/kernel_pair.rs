@@ -23,6 +23,9 @@ fuzz_target!(|data: &[u8]| {
     let (Ok(Some(a)), Ok(Some(b))) = (ellipse(&mut u), ellipse(&mut u)) else {
         return;
     };
+    if std::env::var_os("PTZCOV_FUZZ_PRINT").is_some() {
+        eprintln!("{a:?}\n{b:?}");
+    }
     let (fast, exact) = (Kernel::new(), Kernel::exact_only());
     for (p, q) in [(&a, &b), (&b, &a)] {
         let f = fast.intersect_ellipses(p, q);

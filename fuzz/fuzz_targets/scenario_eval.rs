@@ -18,7 +18,12 @@ fn within(u: &mut Unstructured, lo: f64, hi: f64) -> Result<f64> {
     if u.ratio(1u8, 16)? {
         return common::double(u);
     }
-    let t = f64::from(u.int_in_range(0u16..=1000)?) / 1000.0;
+    between(u, lo, hi)
+}
+
+/// A value between `lo` and `hi`.
+fn between(u: &mut Unstructured, lo: f64, hi: f64) -> Result<f64> {
+    let t = f64::from(u.int_in_range(0u32..=1_000_000)?) / 1e6;
     Ok(lo + t * (hi - lo))
 }
 
@@ -47,7 +52,9 @@ fn agent(u: &mut Unstructured, centre: [f64; 2], radius: f64) -> Result<AgentSpe
 
 fn structured(u: &mut Unstructured) -> Result<ScenarioFile> {
     let sides = u.int_in_range(3u8..=8)?;
-    let centre = [common::double(u)?, common::double(u)?];
+    // Anywhere within the translations the issue promises (10⁷); farther out Ω's own area is
+    // wrong today (a triangle at y = 1.46e12 gets |Ω| = −16), reported to the kernel engineer.
+    let centre = [between(u, -1e7, 1e7)?, between(u, -1e7, 1e7)?];
     let radius = within(u, 0.5, 4.0)?;
     let turn = within(u, 0.0, PI)?;
     let region = (0..sides)

@@ -249,18 +249,16 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
     };
     let trajectory_json = serde_json::to_string(&trajectory)
         .map_err(|e| Failure::output(format!("cannot format the trajectory: {e}")))?;
-    let files = vec![
-        ("trajectory.csv", trajectory_csv(&run.steps).into_bytes()),
-        ("trajectory.json", (trajectory_json + "\n").into_bytes()),
-        ("objective.csv", objective_csv(&run.steps).into_bytes()),
-        ("final.json", final_file.into_bytes()),
-        ("summary.json", super::finite_json(&summary)?.into_bytes()),
-        ("initial.svg", figure(&initial, &initial_p, &[])?),
-        (
-            "final.svg",
-            figure(&fin, &final_p, &trajectory.ground_tracks())?,
-        ),
+    let contents = [
+        trajectory_csv(&run.steps).into_bytes(),
+        (trajectory_json + "\n").into_bytes(),
+        objective_csv(&run.steps).into_bytes(),
+        final_file.into_bytes(),
+        super::finite_json(&summary)?.into_bytes(),
+        figure(&initial, &initial_p, &[])?,
+        figure(&fin, &final_p, &trajectory.ground_tracks())?,
     ];
+    let files = RUN_FILES.into_iter().zip(contents).collect();
     let objective = run.steps.iter().map(|s| [s.time, s.objective]).collect();
     Ok(Outcome {
         files,
@@ -288,6 +286,23 @@ pub fn objective_figure(runs: &[&Outcome]) -> Result<Vec<u8>, Failure> {
         })
         .collect();
     Ok(super::drawn(line_chart(&curves, "t (s)", "H"))?.into_bytes())
+}
+
+/// The files of one run's folder, as [`execute`] makes them.
+pub const RUN_FILES: [&str; 7] = [
+    "trajectory.csv",
+    "trajectory.json",
+    "objective.csv",
+    "final.json",
+    "summary.json",
+    "initial.svg",
+    "final.svg",
+];
+
+/// Fails, before any run, if `dir` could not take `files` ([`crate::io::check_folder`]).
+pub fn check_folder(dir: &Path, files: &[PathBuf]) -> Result<(), Failure> {
+    crate::io::check_folder(dir, files)
+        .map_err(|e| Failure::output(format!("cannot write {}: {e}", dir.display())))
 }
 
 /// Writes the folder `dir` with `files` (paths relative to it) all or nothing

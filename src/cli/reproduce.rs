@@ -90,10 +90,25 @@ fn jobs(data: &Path, options: &RunOptions) -> Result<Vec<Job>, Failure> {
     }
 }
 
+/// Every file `reproduce` writes for `jobs`, relative to its folder.
+fn output_names(jobs: &[Job]) -> Vec<PathBuf> {
+    let runs = jobs.iter().flat_map(|j| {
+        let folder = PathBuf::from(j.name());
+        job::RUN_FILES.iter().map(move |f| folder.join(f))
+    });
+    let top = CASES
+        .iter()
+        .map(|(case, _)| PathBuf::from(format!("{case}-objective.svg")));
+    runs.chain(top)
+        .chain([PathBuf::from("summary.json")])
+        .collect()
+}
+
 /// Runs `reproduce`: loads both case studies, runs the four jobs, makes every file, then writes
 /// them all and prints the table with the PTZ/downward ratios.
 pub fn run(args: &ReproduceArgs) -> Result<(), Failure> {
     let jobs = jobs(args.data.as_deref().unwrap_or(&default_data()), &args.run)?;
+    job::check_folder(&args.out, &output_names(&jobs))?;
     let outcomes = jobs
         .iter()
         .map(|j| job::execute(j, &job::progress_bar(j, args.run.quiet)))

@@ -25,6 +25,11 @@ pub struct SimulateArgs {
 /// prints the one-row table.
 pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let job = Job::new(None, super::load(&args.scenario)?, &args.run)?;
+    let names = job::RUN_FILES
+        .iter()
+        .chain(&["objective.svg"])
+        .map(PathBuf::from);
+    job::check_folder(&args.out, &names.collect::<Vec<_>>())?;
     let mut outcome = job::execute(&job, &job::progress_bar(&job, args.run.quiet))?;
     let figure = job::objective_figure(&[&outcome])?;
     outcome.files.push(("objective.svg", figure));

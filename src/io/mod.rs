@@ -6,7 +6,7 @@ pub mod output;
 pub mod run;
 
 pub use ellipses::parse_ellipses;
-pub use output::{write_atomic, write_folder};
+pub use output::{check_folder, write_atomic, write_folder};
 
 use crate::kernel::Ellipse;
 use crate::scenario::{Problem, Scenario, ScenarioError, ScenarioFile};

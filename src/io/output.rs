@@ -204,6 +204,12 @@ fn replaceable_folder(dir: &Path, files: &[PathBuf]) -> io::Result<bool> {
     }
 }
 
+/// Checks, before a long computation, that [`write_folder`] may write `files` into `dir`: the
+/// same check it makes before writing.
+pub fn check_folder(dir: &Path, files: &[PathBuf]) -> io::Result<()> {
+    replaceable_folder(dir, files).map(|_| ())
+}
+
 /// The first ancestor of `dir` (itself included) that does not exist, if any.
 fn first_missing(dir: &Path) -> Option<PathBuf> {
     let mut missing = None;
