@@ -13,7 +13,7 @@
 //!
 //! | module | what it computes | paper |
 //! |---|---|---|
-//! | [`scenario`] | scenario files (JSON/TOML), validation with one message per problem | — |
+//! | [`scenario`], [`scenario::ranges`] | scenario files (JSON/TOML), validation with one message per problem, the supported ranges | — |
 //! | [`coverage::camera`] | agent state and limits, sensing footprint a, b, q_c, guaranteed ellipse, boundary Jacobians | eqs. (2)–(6), (9), (23)–(27) |
 //! | [`coverage::quality`], [`coverage::density`], [`coverage::region`], [`coverage::swarm`] | quality f and its derivatives, density φ, Ω, the swarm | eqs. (12)–(13), (14) |
 //! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides | — |
@@ -26,7 +26,7 @@
 //! | [`coverage::baseline`] | the reference code's method: polygons and polygon clipping | — |
 //! | [`sim`] | the simulator: u = K·∇H with the constraints kept, fixed or monotone steps | eqs. (7)–(11), (18)–(22) |
 //! | [`plot`], [`plot::partition`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t) | Figs. 2–5 |
-//! | [`io`] | scenario and ellipse-list files, a run's files, atomic writes | — |
+//! | [`io`], [`io::output`] | scenario and ellipse-list files, a run's files, outputs written all or nothing | — |
 //! | [`cli`] | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
 //! | [`benchmark`], [`workload`] | quick timings and the seeded benchmark workloads | — |
 //!

@@ -172,6 +172,7 @@ fn assert_run(dir: &Path, scenario: &Path, camera: &str, mode: &str) -> Value {
     let mut expected_keys = vec![
         "camera",
         "covered_fraction",
+        "end_time",
         "final_H",
         "h_decreases",
         "initial_H",
@@ -193,6 +194,7 @@ fn assert_run(dir: &Path, scenario: &Path, camera: &str, mode: &str) -> Value {
     assert_eq!(summary["initial_H"].as_f64(), Some(h[0]));
     assert_eq!(summary["final_H"].as_f64(), Some(*h.last().unwrap()));
     assert_eq!(summary["steps"].as_u64(), Some(rows.len() as u64 - 1));
+    assert_eq!(summary["end_time"].as_f64(), Some(rows.last().unwrap()[0]));
     assert_eq!(summary["h_decreases"].as_u64(), Some(decreases(&h) as u64));
     let covered = summary["covered_fraction"].as_f64().unwrap();
     assert!(covered > 0.0 && covered <= 1.0);
@@ -345,6 +347,7 @@ fn reproduce_writes_four_runs_the_figures_and_the_summary() {
                 "camera",
                 "case",
                 "covered_fraction",
+                "end_time",
                 "final_H",
                 "h_decreases",
                 "initial_H",
@@ -352,7 +355,8 @@ fn reproduce_writes_four_runs_the_figures_and_the_summary() {
                 "mode",
                 "overlapping_final",
                 "seconds",
-                "steps"
+                "steps",
+                "stop"
             ]
         );
         let (case, camera) = order[k];
@@ -368,9 +372,10 @@ fn reproduce_writes_four_runs_the_figures_and_the_summary() {
         for key in keys(r) {
             assert_eq!(r[key], own[key], "{case}-{camera}: {key}");
         }
-        // The table's row: case, camera, final H.
+        // The table's row: case, camera, final H, …, stop.
         let cells: Vec<&str> = lines[1 + k].split_whitespace().collect();
         assert_eq!(cells[..2], [case, camera]);
+        assert_eq!(cells[6], r["stop"].as_str().unwrap());
         let final_h: f64 = cells[2].parse().unwrap();
         assert!((final_h - r["final_H"].as_f64().unwrap()).abs() < 1e-6);
     }

@@ -182,7 +182,8 @@ fn projection_lands_inside_omega() {
 }
 
 /// The paper's claim: pan-tilt-zoom cameras end with a higher H than downward-facing ones from
-/// the same initial positions, in both case studies (with the shipped scenarios' settings).
+/// the same initial positions, in both case studies (with the shipped scenarios' settings, run
+/// to convergence).
 #[test]
 fn ptz_beats_downward_in_both_case_studies() {
     for path in ["data/case_study_I.json", "data/case_study_II.json"] {
@@ -193,6 +194,8 @@ fn ptz_beats_downward_in_both_case_studies() {
             s.camera = camera;
             let run = simulate(&s, &st, &mut |_| {});
             assert_monotone(&run);
+            // The shipped final times reach convergence (what `reproduce` reports).
+            assert_eq!(run.stop, Stop::Converged, "{path}");
             run.steps.last().unwrap().objective
         };
         let (ptz, down) = (final_h(CameraMode::Ptz), final_h(CameraMode::Downward));

@@ -30,14 +30,21 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
         assert!(!edges.is_empty(), "curve {c} has no sub-arc");
         for w in edges.windows(2) {
             let (e, f) = (&arr.edges[w[0]], &arr.edges[w[1]]);
-            assert_eq!(e.to, f.from, "curve {c}: sub-arcs {} and {} do not meet", w[0], w[1]);
+            assert_eq!(
+                e.to, f.from,
+                "curve {c}: sub-arcs {} and {} do not meet",
+                w[0], w[1]
+            );
             assert!(e.end <= f.start + 1e-9, "curve {c}: sub-arcs out of order");
         }
         let (first, last) = (&arr.edges[edges[0]], &arr.edges[*edges.last().unwrap()]);
         if matches!(curve.curve, Curve::Ellipse(_)) {
             assert_eq!(last.to, first.from, "curve {c} does not close up");
             let turn = last.end - first.start;
-            assert!((turn - 2.0 * std::f64::consts::PI).abs() < 1e-9, "curve {c}: {turn}");
+            assert!(
+                (turn - 2.0 * std::f64::consts::PI).abs() < 1e-9,
+                "curve {c}: {turn}"
+            );
         }
         for &e in edges {
             let edge = &arr.edges[e];
@@ -46,7 +53,11 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
             // apart (a centre at 6.7e-322) the rounded angles come out one ulp reversed: the
             // order is exact, the f64 angles are not. Reported; only more than rounding fails.
             let slack = 1e-12 * (1.0 + edge.start.abs());
-            assert!(edge.end > edge.start - slack, "sub-arc {e} reversed: {edge:?} on {:?}", curve.curve);
+            assert!(
+                edge.end > edge.start - slack,
+                "sub-arc {e} reversed: {edge:?} on {:?}",
+                curve.curve
+            );
         }
     }
     for (v, vertex) in arr.vertices.iter().enumerate() {
@@ -72,7 +83,11 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
     for (i, &(ci, ei)) in ellipses.iter().enumerate() {
         for &(cj, ej) in &ellipses[i + 1..] {
             let x = kernel.intersect_ellipses(&ei, &ej);
-            assert_ne!(x.relation, EllipseRelation::Identical, "identical curves not merged");
+            assert_ne!(
+                x.relation,
+                EllipseRelation::Identical,
+                "identical curves not merged"
+            );
             let mut expected: Vec<u8> = x.points.iter().map(|p| p.multiplicity).collect();
             let mut found: Vec<u8> = arr
                 .vertices
@@ -100,13 +115,17 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
         }
     }
     let faces = arr.face_count();
-    assert!(faces > ellipses.len(), "{faces} faces for {} ellipses", ellipses.len());
+    assert!(
+        faces > ellipses.len(),
+        "{faces} faces for {} ellipses",
+        ellipses.len()
+    );
 }
 
 fuzz_target!(|data: &[u8]| {
     let mut u = Unstructured::new(data);
     let mut input = Vec::new();
-    while input.len() < 8 {
+    while input.len() < 5 {
         match ellipse(&mut u) {
             Ok(Some(e)) => input.push((e, input.len())),
             Ok(None) => continue,

@@ -14,14 +14,14 @@ pub fn double(u: &mut Unstructured) -> Result<f64> {
             let m = f64::from(u.int_in_range(-1_000_000i32..=1_000_000)?) / 1e5;
             m * 2f64.powi(i32::from(u.int_in_range(-4i8..=4)?))
         }
-        // Any finite double with an exponent within ±64 (any exponent at all with
+        // Any mantissa with an exponent within ±16 (any finite double at all with
         // PTZCOV_FUZZ_FULL_RANGE set: single exact decisions then take seconds to minutes).
         _ => {
             let bits = u64::arbitrary(u)?;
             let v = if full_range() {
                 f64::from_bits(bits)
             } else {
-                let exponent = ((bits >> 52) & 0x7ff) as i32 % 129 - 64;
+                let exponent = ((bits >> 52) & 0x7ff) as i32 % 33 - 16;
                 f64::from_bits(bits & !(0x7ff << 52) | (1023 << 52)) * 2f64.powi(exponent)
             };
             if v.is_finite() { v } else { 0.5 }

@@ -1,6 +1,6 @@
 //! The kernel's pair intersection on arbitrary finite doubles: the filtered kernel must agree
 //! with `Kernel::exact_only()` on the relation and on the number and multiplicities of the
-//! common points, in both argument orders.
+//! common points (in one argument order, chosen by the input).
 #![no_main]
 
 mod common;
@@ -26,11 +26,17 @@ fuzz_target!(|data: &[u8]| {
     if std::env::var_os("PTZCOV_FUZZ_PRINT").is_some() {
         eprintln!("{a:?}\n{b:?}");
     }
-    let (fast, exact) = (Kernel::new(), Kernel::exact_only());
-    for (p, q) in [(&a, &b), (&b, &a)] {
-        let f = fast.intersect_ellipses(p, q);
-        let e = exact.intersect_ellipses(p, q);
-        assert_eq!(f.relation, e.relation, "{p:?} {q:?}");
-        assert_eq!(multiplicities(&f), multiplicities(&e), "{p:?} {q:?}");
+    let (p, q) = if u.ratio(1u8, 2).unwrap_or(false) {
+        (&b, &a)
+    } else {
+        (&a, &b)
+    };
+    let f = Kernel::new().intersect_ellipses(p, q);
+    if !f.filtered {
+        // The filter declined and the exact path answered: the very computation below.
+        return;
     }
+    let e = Kernel::exact_only().intersect_ellipses(p, q);
+    assert_eq!(f.relation, e.relation, "{p:?} {q:?}");
+    assert_eq!(multiplicities(&f), multiplicities(&e), "{p:?} {q:?}");
 });

@@ -119,6 +119,10 @@ pub struct RunRow {
     pub overlapping_final: bool,
     /// Whether the final guaranteed regions all lie in Ω.
     pub inside_region_final: bool,
+    /// Why the run stopped: `final_time`, `converged`, `no_ascent` or `step_limit`.
+    pub stop: &'static str,
+    /// The simulated time it stopped at (s).
+    pub end_time: f64,
     /// Wall time of the simulation, seconds: the only value that differs between two runs.
     pub seconds: f64,
 }
@@ -131,8 +135,6 @@ pub struct RunSummary {
     pub run: RunRow,
     /// Step lengths rejected by backtracking (monotone mode).
     pub rejected_steps: usize,
-    /// Why the run stopped: `final_time`, `converged`, `no_ascent` or `step_limit`.
-    pub stop: &'static str,
     /// The kernel's work over the run.
     pub kernel_counters: Counters,
 }
@@ -241,10 +243,11 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
             h_decreases: run.h_decreases,
             overlapping_final: final_p.regions_overlap(),
             inside_region_final: final_p.regions_inside(),
+            stop: stop_name(run.stop),
+            end_time: last.time,
             seconds,
         },
         rejected_steps: run.rejected,
-        stop: stop_name(run.stop),
         kernel_counters: run.counters,
     };
     let trajectory_json = serde_json::to_string(&trajectory)
@@ -312,22 +315,33 @@ pub fn write_folder(dir: &Path, files: Vec<(PathBuf, Vec<u8>)>) -> Result<(), Fa
         .map_err(|e| Failure::output(format!("cannot write {}: {e}", dir.display())))
 }
 
-/// The table of `runs`: case, camera, final H, covered %, H decreases, steps and seconds.
+/// The table of `runs`: case, camera, final H, covered %, H decreases, steps, why the run
+/// stopped, the time it stopped at and seconds.
 pub fn table(runs: &[RunRow]) -> String {
     let mut out = format!(
-        "{:<4}  {:<8}  {:>10}  {:>9}  {:>11}  {:>6}  {:>7}\n",
-        "case", "camera", "final H", "covered %", "H decreases", "steps", "seconds"
+        "{:<4}  {:<8}  {:>10}  {:>9}  {:>11}  {:>6}  {:<10}  {:>8}  {:>7}\n",
+        "case",
+        "camera",
+        "final H",
+        "covered %",
+        "H decreases",
+        "steps",
+        "stop",
+        "t (s)",
+        "seconds"
     );
     for r in runs {
         let _ = writeln!(
             out,
-            "{:<4}  {:<8}  {:>10.6}  {:>9.2}  {:>11}  {:>6}  {:>7.2}",
+            "{:<4}  {:<8}  {:>10.6}  {:>9.2}  {:>11}  {:>6}  {:<10}  {:>8.2}  {:>7.2}",
             r.case.unwrap_or("-"),
             r.camera,
             r.final_h,
             100.0 * r.covered_fraction,
             r.h_decreases,
             r.steps,
+            r.stop,
+            r.end_time,
             r.seconds
         );
     }
