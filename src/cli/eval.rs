@@ -275,6 +275,9 @@ pub fn check_report(text: &str) -> Result<(), String> {
         x.as_f64().ok_or_else(|| format!("{what} is not a number"))
     };
     let region = num(&v["region_area"], "region_area")?;
+    if region < 0.0 {
+        return Err(format!("region_area = {region:e} is negative"));
+    }
     let slack = 1e-12 * region;
     let mut areas = vec![(
         "neutral_area".to_string(),
@@ -297,7 +300,7 @@ pub fn check_report(text: &str) -> Result<(), String> {
         return Err(format!("{name} = {a:e} is negative (|Ω| = {region:e})"));
     }
     let sum: f64 = areas.iter().map(|(_, a)| a).sum();
-    if !((sum - region).abs() <= slack) {
+    if (sum - region).abs() > slack {
         return Err(format!("the areas add up to {sum:e}, not |Ω| = {region:e}"));
     }
     Ok(())

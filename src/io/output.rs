@@ -160,7 +160,7 @@ fn foreign(dir: &Path, rel: &Path, files: &[PathBuf]) -> io::Result<Option<(Path
         let path = rel.join(entry.file_name());
         let meta = fs::symlink_metadata(entry.path())?;
         let t = meta.file_type();
-        let listed = files.iter().any(|f| *f == path);
+        let listed = files.contains(&path);
         let holds = files.iter().any(|f| f.starts_with(&path) && *f != path);
         if t.is_file() && listed {
             continue;

@@ -27,6 +27,11 @@ pub const VALUE_MAX: f64 = 1e300;
 /// projection onto Ω computes finitely.
 pub const STEP_MAX: f64 = 1e150;
 
+/// Whether `v` is not finite or above `max`.
+fn beyond(v: f64, max: f64) -> bool {
+    !v.is_finite() || v > max
+}
+
 /// The largest tan(h ± δ) of any state within the limits (tan of the f64 next to π/2 when
 /// h_max + δ_max rounds to π/2).
 fn tan_bound(h_max: f64, delta_max: f64) -> f64 {
@@ -118,7 +123,7 @@ pub(super) fn model(file: &ScenarioFile, region: &Region) -> Vec<Problem> {
     let mut out = Vec::new();
     let area = region.area();
     let (sup, mass) = density_bounds(file, area);
-    if !(sup.is_finite() && mass <= VALUE_MAX) {
+    if !sup.is_finite() || beyond(mass, VALUE_MAX) {
         out.push(Problem::new(
             heaviest(file, area),
             format!(
@@ -140,7 +145,7 @@ pub(super) fn model(file: &ScenarioFile, region: &Region) -> Vec<Problem> {
     for (i, a) in file.agents.iter().enumerate() {
         let field = |name: &str| format!("agents[{i}].{name}");
         let b = AgentBounds::new(a.z_max, a.h_max, a.delta_max);
-        if !(b.reach <= REACH_MAX) {
+        if beyond(b.reach, REACH_MAX) {
             let per_z = AgentBounds::new(1.0, a.h_max, a.delta_max).reach;
             out.push(Problem::new(
                 field("z_max"),
@@ -156,7 +161,7 @@ pub(super) fn model(file: &ScenarioFile, region: &Region) -> Vec<Problem> {
             continue;
         }
         let flux = 16.0 * PI * sup * b.speed * b.reach;
-        if !(flux <= VALUE_MAX) {
+        if beyond(flux, VALUE_MAX) {
             out.push(Problem::new(
                 field("z_max"),
                 format!(
@@ -182,7 +187,7 @@ pub(super) fn model(file: &ScenarioFile, region: &Region) -> Vec<Problem> {
             }
             let quality = 0.52 * mass / w;
             let total = flux + quality;
-            if !(total <= VALUE_MAX) {
+            if beyond(total, VALUE_MAX) {
                 let min_w = 0.52 * mass / (VALUE_MAX - flux);
                 let fixed = if state == "h" {
                     ""
@@ -212,7 +217,7 @@ pub(super) fn model(file: &ScenarioFile, region: &Region) -> Vec<Problem> {
         }
         for (g, (name, k)) in gains.iter().enumerate() {
             let step = s.dt * k * bounds[g];
-            if !(step <= STEP_MAX) && !step_blamed[g] {
+            if beyond(step, STEP_MAX) && !step_blamed[g] {
                 step_blamed[g] = true;
                 out.push(Problem::new(
                     format!("simulation.gains.{name}"),
