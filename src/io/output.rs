@@ -23,6 +23,9 @@ fn refused(message: String) -> io::Error {
 /// What an existing entry is, in words, for messages.
 fn kind(meta: &fs::Metadata) -> &'static str {
     let t = meta.file_type();
+    if t.is_file() {
+        return "a regular file";
+    }
     if t.is_symlink() {
         return "a symbolic link";
     }
@@ -42,7 +45,7 @@ fn kind(meta: &fs::Metadata) -> &'static str {
             return "a socket";
         }
     }
-    "not a regular file"
+    "neither a file nor a folder"
 }
 
 /// The file name of `path` as text, or an error for paths such as `.` or `/`.

@@ -206,6 +206,22 @@ fn an_output_folder_with_other_content_is_refused_and_nothing_is_written() {
     assert_eq!(o.status.code(), Some(1));
     assert!(String::from_utf8_lossy(&o.stderr).contains("I-ptz/notes.txt is not a file"));
     assert_eq!(listing(&rep.join("I-ptz")), ["notes.txt"]);
+
+    // Nor is a file, or a link to a folder, replaced by a folder.
+    let file = dir.join("f");
+    std::fs::write(&file, "keep").unwrap();
+    let link = dir.join("l");
+    std::os::unix::fs::symlink(&rep, &link).unwrap();
+    for (out, kind) in [(&file, "a regular file"), (&link, "a symbolic link")] {
+        let o = run(&["simulate", input, "--out", text(out), "--quiet"]);
+        assert_eq!(o.status.code(), Some(1));
+        let stderr = String::from_utf8(o.stderr).unwrap();
+        assert!(
+            stderr.contains(&format!("it exists and is {kind}, not a folder")),
+            "{stderr}"
+        );
+    }
+    assert_eq!(std::fs::read_to_string(&file).unwrap(), "keep");
 }
 
 #[test]
