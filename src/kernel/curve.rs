@@ -2,6 +2,7 @@
 //! unit circle, and segments (edges of Ω). Every `f64` stored here is read as the exact rational it
 //! denotes, so the floating-point filter and the exact layer see the same curve.
 
+use super::fe::{down, up};
 use std::fmt;
 
 /// Why a curve could not be built.
@@ -49,6 +50,48 @@ impl std::error::Error for CurveError {}
 pub struct Ellipse {
     c: [f64; 2],
     m: [[f64; 2]; 2],
+    /// Certified bounds (σ_min, σ_max) on the singular values of `m` (see [`radii`]).
+    radii: (f64, f64),
+}
+
+/// Certified bounds `(σ_min, σ_max)` on the singular values of M: the ellipse lies in the disc
+/// of radius σ_max about its centre and contains the disc of radius σ_min. With F = |M|²_F and
+/// D = det M > 0, σ_max² = (F + √(F² − 4D²))/2, increasing in F and decreasing in D, and
+/// σ_min = D/σ_max. When every non-zero entry has magnitude in [2⁻²⁰⁰, 2²⁰⁰] no operation
+/// underflows or overflows, each rounding is a factor 1 ± u, and margins of 2⁻⁴⁰ cover them;
+/// otherwise every operation is rounded outward (proofs/intersection.md, "Discs first"). `(0, ∞)`
+/// when the bounds are not finite.
+fn radii(m: &[[f64; 2]; 2]) -> (f64, f64) {
+    const LO: f64 = f64::from_bits((1023 - 200) << 52);
+    const HI: f64 = f64::from_bits((1023 + 200) << 52);
+    const T: f64 = f64::from_bits((1023 - 40) << 52);
+    let plain = m
+        .iter()
+        .flatten()
+        .all(|v| *v == 0.0 || (LO..=HI).contains(&v.abs()));
+    let (p, q) = (m[0][0] * m[1][1], m[0][1] * m[1][0]);
+    let (f, d, disc) = if plain {
+        let f = m.iter().flatten().map(|v| v * v).sum::<f64>() * (1.0 + T);
+        let d = ((p - q) - T * (p.abs() + q.abs())).max(0.0);
+        let f2 = f * f;
+        (f, d, ((f2 - 4.0 * (d * d)) + T * f2).max(0.0))
+    } else {
+        let f = m.iter().flatten().fold(0.0, |acc, v| up(acc + up(v * v)));
+        let d = down(down(p) - up(q)).max(0.0);
+        // F ≥ 2D exactly, so F⁺² − 4D⁻² ≥ 0.
+        (f, d, up(up(f * f) - down(4.0 * down(d * d))).max(0.0))
+    };
+    let smax = if plain {
+        up((0.5 * (f + disc.sqrt()) * (1.0 + T)).sqrt())
+    } else {
+        up(up(0.5 * up(f + up(disc.sqrt()))).sqrt())
+    };
+    let smin = down(d / smax).max(0.0);
+    if smax.is_finite() {
+        (smin, smax)
+    } else {
+        (0.0, f64::INFINITY)
+    }
 }
 
 impl Ellipse {
@@ -58,22 +101,15 @@ impl Ellipse {
         if !c.iter().chain(m.iter().flatten()).all(|v| v.is_finite()) {
             return Err(CurveError::NonFinite);
         }
-        // Exact sign of m11·m22 − m21·m12 (robust's orient2d is exact for f64 input).
-        let det = robust::orient2d(
-            robust::Coord { x: 0.0, y: 0.0 },
-            robust::Coord {
-                x: m[0][0],
-                y: m[1][0],
-            },
-            robust::Coord {
-                x: m[0][1],
-                y: m[1][1],
-            },
-        );
-        if det <= 0.0 {
+        // Exact sign of m11·m22 − m12·m21, for every finite entry (tiny and huge ones too).
+        if super::orient::det_sign(m) != Some(std::cmp::Ordering::Greater) {
             return Err(CurveError::NotPositivelyOriented);
         }
-        Ok(Ellipse { c, m })
+        Ok(Ellipse {
+            c,
+            m,
+            radii: radii(&m),
+        })
     }
 
     /// The ellipse with centre `c`, semi-axes `a` (along direction `theta`) and `b`.
@@ -86,6 +122,24 @@ impl Ellipse {
     pub fn from_axes(c: [f64; 2], a: f64, b: f64, theta: f64) -> Result<Self, CurveError> {
         let (s, co) = theta.sin_cos();
         Ellipse::new(c, [[a * co, -b * s], [a * s, b * co]])
+    }
+
+    /// The ellipse scaled by 2^k about the origin, or `None` unless that is exact for every entry
+    /// (no bit lost to underflow, no overflow).
+    pub(crate) fn scaled(&self, k: i32) -> Option<Ellipse> {
+        let m = [scale_exact(self.m[0], k)?, scale_exact(self.m[1], k)?];
+        Some(Ellipse {
+            c: scale_exact(self.c, k)?,
+            m,
+            radii: radii(&m),
+        })
+    }
+
+    /// Certified bounds `(σ_min, σ_max)`: the ellipse contains the disc of radius σ_min about
+    /// its centre and lies in the disc of radius σ_max.
+    #[inline]
+    pub(crate) fn radii(&self) -> (f64, f64) {
+        self.radii
     }
 
     /// The centre `c`.
@@ -166,6 +220,14 @@ impl Segment {
         Ok(Segment { p, q })
     }
 
+    /// The segment scaled by 2^k about the origin, or `None` unless that is exact.
+    pub(crate) fn scaled(&self, k: i32) -> Option<Segment> {
+        Some(Segment {
+            p: scale_exact(self.p, k)?,
+            q: scale_exact(self.q, k)?,
+        })
+    }
+
     /// The start point (s = 0).
     pub fn start(&self) -> [f64; 2] {
         self.p
@@ -198,6 +260,20 @@ impl Segment {
     }
 }
 
+/// `v·2^k` for both coordinates, if exact: scaling back must give `v` again.
+pub(crate) fn scale_exact(v: [f64; 2], k: i32) -> Option<[f64; 2]> {
+    let w = v.map(|x| libm::scalbn(x, k));
+    (w.map(|x| libm::scalbn(x, -k)) == v && w.iter().all(|x| x.is_finite())).then_some(w)
+}
+
+/// The power of two 2^k that brings the largest magnitude among `values` into [1, 2), if it is
+/// not 1 already (`None` also when every value is zero).
+pub(crate) fn normalising_exponent(values: impl Iterator<Item = f64>) -> Option<i32> {
+    let max = values.fold(0.0f64, |m, v| m.max(v.abs()));
+    let k = -libm::ilogb(max);
+    (max > 0.0 && k != 0).then_some(k)
+}
+
 /// Either curve kind, as the arrangement stores them.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Curve {
@@ -208,11 +284,76 @@ pub enum Curve {
 }
 
 impl Curve {
+    /// The curve scaled by 2^k about the origin, or `None` unless that is exact.
+    pub(crate) fn scaled(&self, k: i32) -> Option<Curve> {
+        match self {
+            Curve::Ellipse(e) => e.scaled(k).map(Curve::Ellipse),
+            Curve::Segment(s) => s.scaled(k).map(Curve::Segment),
+        }
+    }
+
+    /// Every coordinate of the curve (a segment's padded with zeros).
+    #[inline]
+    pub(crate) fn coordinates(&self) -> [f64; 6] {
+        match self {
+            Curve::Ellipse(e) => [e.c[0], e.c[1], e.m[0][0], e.m[0][1], e.m[1][0], e.m[1][1]],
+            Curve::Segment(s) => [s.p[0], s.p[1], s.q[0], s.q[1], 0.0, 0.0],
+        }
+    }
+
     /// Conservative bounding box `[xmin, ymin, xmax, ymax]`.
     pub fn bbox(&self) -> [f64; 4] {
         match self {
             Curve::Ellipse(e) => e.bbox(),
             Curve::Segment(s) => s.bbox(),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rug::Rational;
+
+    /// Exactly: σ_min⁻ ≤ σ_min and σ_max ≤ σ_max⁺, where σ_max² = (F + √(F² − 4D²))/2 and
+    /// σ_min = D/σ_max, tested by squaring in rationals.
+    fn bounds_hold(m: &[[f64; 2]; 2]) -> bool {
+        let q = |v: f64| Rational::from_f64(v).expect("finite");
+        let (lo, hi) = radii(m);
+        let f: Rational = m.iter().flatten().map(|&v| q(v) * q(v)).sum();
+        let d = q(m[0][0]) * q(m[1][1]) - q(m[0][1]) * q(m[1][0]);
+        let disc = Rational::from(&f * &f) - Rational::from(&d * &d) * 4u32;
+        // σ_max ≤ hi ⟺ 2hi² − F ≥ √disc.
+        let upper = hi.is_infinite() || {
+            let g = q(hi) * q(hi) * 2u32 - &f;
+            g >= 0 && Rational::from(&g * &g) >= disc
+        };
+        // lo ≤ D/σ_max ⟺ lo²(F + √disc) ≤ 2D² ⟺ lo²√disc ≤ 2D² − lo²F.
+        let l2 = q(lo) * q(lo);
+        let rhs = Rational::from(&d * &d) * 2u32 - Rational::from(&l2 * &f);
+        let lower = rhs >= 0 && Rational::from(&l2 * &l2) * disc <= Rational::from(&rhs * &rhs);
+        upper && lower
+    }
+
+    #[test]
+    fn radii_bound_the_singular_values_exactly() {
+        // Near-circular matrices (where F² − 4D² cancels), at scales from 2⁻¹⁰⁷⁰ to 2¹⁰⁰⁰, in
+        // both the plain and the outward-rounded regime.
+        let mut rng = crate::workload::Rng::new(16);
+        for e in (-1070..=1000).step_by(10) {
+            let s = 2f64.powi(e);
+            for _ in 0..40 {
+                let t = rng.range(0.0, 6.3);
+                let eps = 2f64.powi(-(rng.range(0.0, 60.0) as i32));
+                let (c, si) = (t.cos(), t.sin());
+                let m = [
+                    [c * s, -si * s * (1.0 + eps)],
+                    [si * s, c * s * (1.0 + eps)],
+                ];
+                if let Ok(ell) = Ellipse::new([0.0, 0.0], m) {
+                    assert!(bounds_hold(&ell.m), "{m:?}");
+                }
+            }
         }
     }
 }
