@@ -8,12 +8,12 @@ use crate::kernel::{Counters, Kernel};
 use crate::plot::Style;
 use crate::plot::chart::{Series, line_chart};
 use crate::scenario::Scenario;
-use crate::sim::{Mode, Settings, Stop, simulate};
+use crate::sim::{Mode, Settings, Step, Stop, simulate};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
 use std::fmt::Write;
-use std::path::Path;
+use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 /// How the simulator steps (see [`Mode`]).
@@ -61,16 +61,26 @@ pub struct Job {
 }
 
 impl Job {
-    /// The job for `scenario` with `options`.
-    pub fn new(case: Option<&'static str>, scenario: Scenario, options: &RunOptions) -> Self {
+    /// The job for `scenario` with `options`; fails if `--t-final` asks for more steps of the
+    /// scenario's dt than a run supports.
+    pub fn new(
+        case: Option<&'static str>,
+        scenario: Scenario,
+        options: &RunOptions,
+    ) -> Result<Self, Failure> {
         let mut s = scenario.simulation;
-        s.t_final = options.t_final.unwrap_or(s.t_final);
+        if let Some(t_final) = options.t_final {
+            crate::sim::check_time_step(s.dt, t_final).map_err(|e| {
+                Failure::bad_input(vec![format!("--t-final: with simulation.dt = {e}")])
+            })?;
+            s.t_final = t_final;
+        }
         let settings = Settings::from_scenario(&s, options.mode.into());
-        Job {
+        Ok(Job {
             case,
             scenario,
             settings,
-        }
+        })
     }
 
     /// `<case>-<camera>`, e.g. `I-ptz`, or just the camera.
@@ -109,6 +119,10 @@ pub struct RunRow {
     pub overlapping_final: bool,
     /// Whether the final guaranteed regions all lie in Ω.
     pub inside_region_final: bool,
+    /// Why the run stopped: `final_time`, `converged`, `no_ascent` or `step_limit`.
+    pub stop: &'static str,
+    /// The simulated time it stopped at (s).
+    pub end_time: f64,
     /// Wall time of the simulation, seconds: the only value that differs between two runs.
     pub seconds: f64,
 }
@@ -121,8 +135,6 @@ pub struct RunSummary {
     pub run: RunRow,
     /// Step lengths rejected by backtracking (monotone mode).
     pub rejected_steps: usize,
-    /// Why the run stopped: `final_time`, `converged`, `no_ascent` or `step_limit`.
-    pub stop: &'static str,
     /// The kernel's work over the run.
     pub kernel_counters: Counters,
 }
@@ -198,6 +210,18 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
         (Some(first), Some(last)) => (first, last),
         _ => return Err(Failure::output("the simulation recorded nothing".into())),
     };
+    let finite = |s: &Step| {
+        let numbers = [s.time, s.objective, s.covered_area, s.step_length];
+        let states = s.states.iter().flat_map(|a| a.to_array());
+        numbers.into_iter().chain(states).all(f64::is_finite)
+    };
+    if let Some(bad) = run.steps.iter().find(|s| !finite(s)) {
+        return Err(Failure::bad_input(vec![format!(
+            "the run reached a state or H that is not finite at t = {}: the scenario is outside \
+             the range the model can be evaluated in (please report it, with the scenario)",
+            bad.time
+        )]));
+    }
     let trajectory = Trajectory::of(&run.steps);
     let (initial, initial_p) = at_states(swarm, &first.states);
     let (fin, final_p) = at_states(swarm, &last.states);
@@ -219,26 +243,25 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
             h_decreases: run.h_decreases,
             overlapping_final: final_p.regions_overlap(),
             inside_region_final: final_p.regions_inside(),
+            stop: stop_name(run.stop),
+            end_time: last.time,
             seconds,
         },
         rejected_steps: run.rejected,
-        stop: stop_name(run.stop),
         kernel_counters: run.counters,
     };
     let trajectory_json = serde_json::to_string(&trajectory)
         .map_err(|e| Failure::output(format!("cannot format the trajectory: {e}")))?;
-    let files = vec![
-        ("trajectory.csv", trajectory_csv(&run.steps).into_bytes()),
-        ("trajectory.json", (trajectory_json + "\n").into_bytes()),
-        ("objective.csv", objective_csv(&run.steps).into_bytes()),
-        ("final.json", final_file.into_bytes()),
-        ("summary.json", super::to_json(&summary)?.into_bytes()),
-        ("initial.svg", figure(&initial, &initial_p, &[])?),
-        (
-            "final.svg",
-            figure(&fin, &final_p, &trajectory.ground_tracks())?,
-        ),
+    let contents = [
+        trajectory_csv(&run.steps).into_bytes(),
+        (trajectory_json + "\n").into_bytes(),
+        objective_csv(&run.steps).into_bytes(),
+        final_file.into_bytes(),
+        super::finite_json(&summary)?.into_bytes(),
+        figure(&initial, &initial_p, &[])?,
+        figure(&fin, &final_p, &trajectory.ground_tracks())?,
     ];
+    let files = RUN_FILES.into_iter().zip(contents).collect();
     let objective = run.steps.iter().map(|s| [s.time, s.objective]).collect();
     Ok(Outcome {
         files,
@@ -268,31 +291,57 @@ pub fn objective_figure(runs: &[&Outcome]) -> Result<Vec<u8>, Failure> {
     Ok(super::drawn(line_chart(&curves, "t (s)", "H"))?.into_bytes())
 }
 
-/// Writes `files` into `dir`, creating it if needed.
-pub fn write_files<N: AsRef<Path>>(dir: &Path, files: &[(N, Vec<u8>)]) -> Result<(), Failure> {
-    std::fs::create_dir_all(dir)
-        .map_err(|e| Failure::output(format!("cannot create {}: {e}", dir.display())))?;
-    files
-        .iter()
-        .try_for_each(|(name, bytes)| super::write(&dir.join(name), bytes))
+/// The files of one run's folder, as [`execute`] makes them.
+pub const RUN_FILES: [&str; 7] = [
+    "trajectory.csv",
+    "trajectory.json",
+    "objective.csv",
+    "final.json",
+    "summary.json",
+    "initial.svg",
+    "final.svg",
+];
+
+/// Fails, before any run, if `dir` could not take `files` ([`crate::io::check_folder`]).
+pub fn check_folder(dir: &Path, files: &[PathBuf]) -> Result<(), Failure> {
+    crate::io::check_folder(dir, files)
+        .map_err(|e| Failure::output(format!("cannot write {}: {e}", dir.display())))
 }
 
-/// The table of `runs`: case, camera, final H, covered %, H decreases, steps and seconds.
+/// Writes the folder `dir` with `files` (paths relative to it) all or nothing
+/// ([`crate::io::write_folder`]).
+pub fn write_folder(dir: &Path, files: Vec<(PathBuf, Vec<u8>)>) -> Result<(), Failure> {
+    crate::io::write_folder(dir, &files)
+        .map_err(|e| Failure::output(format!("cannot write {}: {e}", dir.display())))
+}
+
+/// The table of `runs`: case, camera, final H, covered %, H decreases, steps, why the run
+/// stopped, the time it stopped at and seconds.
 pub fn table(runs: &[RunRow]) -> String {
     let mut out = format!(
-        "{:<4}  {:<8}  {:>10}  {:>9}  {:>11}  {:>6}  {:>7}\n",
-        "case", "camera", "final H", "covered %", "H decreases", "steps", "seconds"
+        "{:<4}  {:<8}  {:>10}  {:>9}  {:>11}  {:>6}  {:<10}  {:>8}  {:>7}\n",
+        "case",
+        "camera",
+        "final H",
+        "covered %",
+        "H decreases",
+        "steps",
+        "stop",
+        "t (s)",
+        "seconds"
     );
     for r in runs {
         let _ = writeln!(
             out,
-            "{:<4}  {:<8}  {:>10.6}  {:>9.2}  {:>11}  {:>6}  {:>7.2}",
+            "{:<4}  {:<8}  {:>10.6}  {:>9.2}  {:>11}  {:>6}  {:<10}  {:>8.2}  {:>7.2}",
             r.case.unwrap_or("-"),
             r.camera,
             r.final_h,
             100.0 * r.covered_fraction,
             r.h_decreases,
             r.steps,
+            r.stop,
+            r.end_time,
             r.seconds
         );
     }

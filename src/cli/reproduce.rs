@@ -17,8 +17,9 @@ pub const CASES: [(&str, &str); 2] = [("I", "case_study_I.json"), ("II", "case_s
 /// Arguments of `ptzcov reproduce`.
 #[derive(Debug, Args)]
 pub struct ReproduceArgs {
-    /// Folder to write into (created if needed): a folder per run (I-ptz, I-downward, II-ptz,
-    /// II-downward), I-objective.svg, II-objective.svg and summary.json.
+    /// Folder to write into: a folder per run (I-ptz, I-downward, II-ptz, II-downward),
+    /// I-objective.svg, II-objective.svg and summary.json. Written all or nothing; an existing
+    /// folder is replaced only if it holds nothing but these files.
     #[arg(long, value_name = "DIR", default_value = "out")]
     pub out: PathBuf,
     /// Folder holding case_study_I.json and case_study_II.json [default: the crate's data/]
@@ -69,8 +70,8 @@ fn jobs(data: &Path, options: &RunOptions) -> Result<Vec<Job>, Failure> {
         match crate::io::load_scenario(&path) {
             Ok(ptz) => {
                 let down = downward(&ptz)?;
-                jobs.push(Job::new(Some(case), ptz, options));
-                jobs.push(Job::new(Some(case), down, options));
+                jobs.push(Job::new(Some(case), ptz, options)?);
+                jobs.push(Job::new(Some(case), down, options)?);
             }
             // Problems with the file as a whole name it already.
             Err(e) => problems.extend(e.problems.iter().map(|p| {
@@ -89,10 +90,25 @@ fn jobs(data: &Path, options: &RunOptions) -> Result<Vec<Job>, Failure> {
     }
 }
 
+/// Every file `reproduce` writes for `jobs`, relative to its folder.
+fn output_names(jobs: &[Job]) -> Vec<PathBuf> {
+    let runs = jobs.iter().flat_map(|j| {
+        let folder = PathBuf::from(j.name());
+        job::RUN_FILES.iter().map(move |f| folder.join(f))
+    });
+    let top = CASES
+        .iter()
+        .map(|(case, _)| PathBuf::from(format!("{case}-objective.svg")));
+    runs.chain(top)
+        .chain([PathBuf::from("summary.json")])
+        .collect()
+}
+
 /// Runs `reproduce`: loads both case studies, runs the four jobs, makes every file, then writes
 /// them all and prints the table with the PTZ/downward ratios.
 pub fn run(args: &ReproduceArgs) -> Result<(), Failure> {
     let jobs = jobs(args.data.as_deref().unwrap_or(&default_data()), &args.run)?;
+    job::check_folder(&args.out, &output_names(&jobs))?;
     let outcomes = jobs
         .iter()
         .map(|j| job::execute(j, &job::progress_bar(j, args.run.quiet)))
@@ -110,13 +126,16 @@ pub fn run(args: &ReproduceArgs) -> Result<(), Failure> {
     };
     top.push((
         "summary.json".into(),
-        super::to_json(&summary)?.into_bytes(),
+        super::finite_json(&summary)?.into_bytes(),
     ));
 
+    let mut files: Vec<(PathBuf, Vec<u8>)> = Vec::new();
     for (j, o) in jobs.iter().zip(&outcomes) {
-        job::write_files(&args.out.join(j.name()), &o.files)?;
+        let folder = PathBuf::from(j.name());
+        files.extend(o.files.iter().map(|(n, b)| (folder.join(n), b.clone())));
     }
-    job::write_files(&args.out, &top)?;
+    files.extend(top.into_iter().map(|(n, b)| (n.into(), b)));
+    job::write_folder(&args.out, files)?;
     let mut text = job::table(&summary.runs);
     for (case, r) in &summary.ptz_over_downward {
         let _ = writeln!(
