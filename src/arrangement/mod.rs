@@ -52,7 +52,8 @@ pub struct Edge {
     pub to: Option<usize>,
     /// Start parameter: angle φ on an ellipse, s on a segment.
     pub start: f64,
-    /// End parameter, greater than `start` (angles unwrapped).
+    /// End parameter, not less than `start` (angles unwrapped; equal only for distinct
+    /// vertices closer than `f64` resolves: the order of vertices is exact, not their angles).
     pub end: f64,
     /// On an ellipse, (cos, sin) of `start` and of `end`, to `f64` precision
     /// ([`Kernel::refine`]).

@@ -1,4 +1,4 @@
-//! Regression tests: geometry. Each case of `../shared/cases` (copied to `tests/data/cases`)
+//! Regression tests: geometry. Each case of `../shared/cases` (copied to `tests/regressions/cases`)
 //! put Ω or an agent at large coordinates and got a wrong or negative cell area; each is now
 //! compared with the exact area of its guaranteed ellipse clipped by Ω, computed independently
 //! (`common::ellipse_clip`, in the ellipse's own unit-disk frame with rational arithmetic).
@@ -12,7 +12,7 @@ use std::path::Path;
 
 fn load(name: &str) -> Swarm {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("tests/data/cases")
+        .join("tests/regressions/cases")
         .join(name);
     ptzcov::io::load_scenario(&path)
         .expect("a valid scenario")
