@@ -392,3 +392,114 @@ fn empty_region_does_not_shift_later_agents() {
         assert!(num.abs() > 1e-6);
     }
 }
+
+/// A one-sided derivative (side ±1) by differences at h₀·2⁻ᵐ, twice Richardson-extrapolated
+/// (error O(h³)), the value whose successor agrees with it best.
+fn one_sided(f: &dyn Fn(f64) -> f64, h0: f64, side: f64) -> f64 {
+    let f0 = f(0.0);
+    let d: Vec<f64> = (0..9)
+        .map(|m| {
+            let h = h0 / f64::powi(2.0, m);
+            side * (f(side * h) - f0) / h
+        })
+        .collect();
+    let r1: Vec<f64> = d.windows(2).map(|w| 2.0 * w[1] - w[0]).collect();
+    let r2: Vec<f64> = r1.windows(2).map(|w| (4.0 * w[1] - w[0]) / 3.0).collect();
+    let k = (0..r2.len() - 1)
+        .min_by(|&a, &b| {
+            (r2[a + 1] - r2[a])
+                .abs()
+                .total_cmp(&(r2[b + 1] - r2[b]).abs())
+        })
+        .expect("several steps");
+    r2[k + 1]
+}
+
+/// Which degenerate situation a configuration is built around.
+#[derive(Debug, Clone, Copy)]
+enum Degenerate {
+    /// Agent i is an exact copy of another agent (identical footprints, tied qualities).
+    Duplicate,
+    /// Agent i's r equals its minor semi-axis: its region is a segment about to appear.
+    Threshold,
+    /// A narrow Gaussian bump (σ from 10⁻³ across) sits on agent i's guaranteed boundary.
+    Narrow,
+}
+
+/// A random configuration of 2–6 agents around `kind`, and the agent it concerns.
+fn degenerate_swarm(seed: u64, kind: Degenerate) -> (Swarm, usize) {
+    let mut rng = Rng::new(seed);
+    let n = 2 + (rng.next_f64() * 5.0) as usize;
+    let mut s = random_swarm(seed ^ 0x5eed, n);
+    let i = (rng.next_f64() * n as f64) as usize % n;
+    match kind {
+        Degenerate::Duplicate => {
+            let j = (i + 1 + (rng.next_f64() * (n - 1) as f64) as usize) % n;
+            s.agents[i] = s.agents[j];
+        }
+        Degenerate::Threshold => {
+            // A tilt that makes the footprint elongated, so the segment is not vanishingly
+            // short (a − b → 0 leaves differences nothing to resolve).
+            let tilt = rng.range(0.3, 0.6);
+            s.agents[i].state.h = if rng.next_f64() < 0.5 { tilt } else { -tilt };
+            let f = s.agents[i].footprint();
+            s.agents[i].limits.r = f.a.min(f.b);
+        }
+        Degenerate::Narrow => {
+            let e = s.agents[i].guaranteed_ellipse().expect("a region");
+            let narrow = rng.range(1e-3, 1e-2);
+            let wide = rng.range(1e-3, 1.0);
+            let sigma = if rng.next_f64() < 0.5 {
+                [narrow, wide]
+            } else {
+                [wide, narrow]
+            };
+            s.density = Arc::new(GaussianMixture {
+                base: 0.2,
+                bumps: vec![GaussianBump {
+                    weight: 1.5,
+                    mean: e.point(rng.range(0.0, 2.0 * std::f64::consts::PI)),
+                    sigma,
+                }],
+            });
+        }
+    }
+    (s, i)
+}
+
+/// The degenerate situations are sampled, not only pinned (tests/regressions/numerics.rs has the
+/// reproducers): 40 random configurations each of duplicated agents and of r at the threshold
+/// (both one-sided derivatives of the agent concerned against forward and backward
+/// differences), and of narrow bumps on an agent's boundary (its gradient against central
+/// differences).
+#[test]
+fn gradient_matches_differences_in_degenerate_configurations() {
+    for kind in [
+        Degenerate::Duplicate,
+        Degenerate::Threshold,
+        Degenerate::Narrow,
+    ] {
+        let mut kinks = 0;
+        for seed in 0..40 {
+            let (s, i) = degenerate_swarm(seed + 31, kind);
+            let g = gradient(&Partition::new(&s, &Kernel::new()), &s)[i];
+            kinks += !g.differentiable() as usize;
+            for k in 0..6 {
+                let f = along(&s, i, k);
+                let what = |side| format!("{kind:?} seed {seed}, agent {i}, state {k}, {side}");
+                if let Degenerate::Narrow = kind {
+                    let num = richardson(&f, 1e-4, 0);
+                    assert_matches(g.value[k], num.value, &what("central"));
+                } else {
+                    assert_matches(g.right[k], one_sided(&f, 1e-3, 1.0), &what("right"));
+                    assert_matches(g.left[k], one_sided(&f, 1e-3, -1.0), &what("left"));
+                }
+            }
+        }
+        // Most duplicates and thresholds do have kinks (not a duplicate pair or a threshold
+        // segment outside Ω or under a better agent's region).
+        if !matches!(kind, Degenerate::Narrow) {
+            assert!(kinks >= 20, "{kind:?}: {kinks} kinks");
+        }
+    }
+}

@@ -4,7 +4,10 @@
 /// A density φ(q) ≥ 0 over the plane.
 ///
 /// Integrals over a cell are evaluated on its boundary by Green's theorem, ∫_W φ = ∮_{∂W} Φ dy,
-/// so a density supplies an x-antiderivative Φ with ∂Φ/∂x = φ.
+/// so a density supplies an x-antiderivative Φ with ∂Φ/∂x = φ. The quadrature integrates the
+/// scaled φ/S and Φ/S (S = [`Density::scale`]), so no weight overflows or underflows inside
+/// it, and resolves each of [`Density::bumps`] on its own scale (proofs/quadrature.md). The
+/// density code sees only points: it works in whatever frame they are given.
 pub trait Density: Send + Sync {
     /// φ(q).
     fn value(&self, q: [f64; 2]) -> f64;
@@ -13,6 +16,24 @@ pub trait Density: Send + Sync {
     /// `Some(c)` when φ ≡ c, which lets areas and gradients use their closed forms.
     fn constant(&self) -> Option<f64> {
         None
+    }
+    /// A scale S > 0 of φ's values (the largest weight of a mixture): integrals are computed
+    /// for φ/S, to a tolerance relative to S, and multiplied by S at the end.
+    fn scale(&self) -> f64 {
+        1.0
+    }
+    /// φ(q)/S, without forming φ(q) (which may overflow where φ/S does not).
+    fn scaled_value(&self, q: [f64; 2]) -> f64 {
+        self.value(q) / self.scale()
+    }
+    /// Φ(q)/S.
+    fn scaled_x_antiderivative(&self, q: [f64; 2]) -> f64 {
+        self.x_antiderivative(q) / self.scale()
+    }
+    /// The Gaussian features the quadrature must resolve (none for a smooth density). A density
+    /// defined in another frame stores its bumps in the frame of the points it is given.
+    fn bumps(&self) -> &[GaussianBump] {
+        &[]
     }
 }
 
@@ -43,6 +64,19 @@ pub struct GaussianBump {
     pub sigma: [f64; 2],
 }
 
+/// The supported range of a Gaussian mixture (checked by [`GaussianMixture::problems`]).
+pub mod range {
+    /// Every standard deviation lies in [`SIGMA_MIN`, `SIGMA_MAX`]: Φ = w·σx√(π/2)·… stays
+    /// finite, and the quadrature can resolve a bump (proofs/quadrature.md).
+    pub const SIGMA_MIN: f64 = 1e-150;
+    /// See [`SIGMA_MIN`].
+    pub const SIGMA_MAX: f64 = 1e150;
+    /// base + Σ weights, the largest value φ can take, is at most this (the largest `f64`), so φ
+    /// is finite everywhere. Integrals are computed for φ/S (S the largest weight) and are
+    /// finite unless their true value exceeds the `f64` range.
+    pub const PEAK_MAX: f64 = f64::MAX;
+}
+
 /// φ(q) = base + Σ_k bump_k(q): a constant floor plus Gaussian bumps.
 ///
 /// ```
@@ -52,6 +86,8 @@ pub struct GaussianBump {
 ///     bumps: vec![GaussianBump { weight: 2.0, mean: [1.0, 1.0], sigma: [0.3, 0.2] }],
 /// };
 /// assert!((d.value([1.0, 1.0]) - 2.5).abs() < 1e-15);
+/// assert_eq!(d.scale(), 2.0);
+/// assert!(d.problems().is_empty());
 /// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct GaussianMixture {
@@ -61,26 +97,108 @@ pub struct GaussianMixture {
     pub bumps: Vec<GaussianBump>,
 }
 
+impl GaussianMixture {
+    /// What lies outside the supported range ([`range`]), as (field, message) pairs with
+    /// fields `base`, `components[k].sigma[j]` and `components[k].weight` (the largest weight
+    /// when the peak is too high). Negative or non-finite numbers are the caller's to report.
+    pub fn problems(&self) -> Vec<(String, String)> {
+        let mut out = Vec::new();
+        for (k, g) in self.bumps.iter().enumerate() {
+            for (j, &s) in g.sigma.iter().enumerate() {
+                if s > 0.0 && !(range::SIGMA_MIN..=range::SIGMA_MAX).contains(&s) {
+                    out.push((
+                        format!("components[{k}].sigma[{j}]"),
+                        format!(
+                            "{s:e} is outside the supported range [{:e}, {:e}]",
+                            range::SIGMA_MIN,
+                            range::SIGMA_MAX
+                        ),
+                    ));
+                }
+            }
+        }
+        // The sum of non-negative terms, each ≤ f64::MAX, scaled so it cannot overflow.
+        let s = self.scale();
+        let peak = s * (self.base / s + self.bumps.iter().map(|g| g.weight / s).sum::<f64>());
+        if peak.is_finite() && peak <= range::PEAK_MAX {
+            return out;
+        }
+        let largest = (0..self.bumps.len())
+            .max_by(|&a, &b| self.bumps[a].weight.total_cmp(&self.bumps[b].weight))
+            .filter(|&k| self.bumps[k].weight >= self.base);
+        let field = largest.map_or("base".into(), |k| format!("components[{k}].weight"));
+        out.push((
+            field,
+            format!(
+                "base + the sum of the weights exceeds {:e}, the largest f64: φ would overflow",
+                range::PEAK_MAX
+            ),
+        ));
+        out
+    }
+
+    /// Σ_k (w_k/S)·term_k(q): the bumps' part of φ/S or Φ/S.
+    fn scaled_sum(
+        &self,
+        q: [f64; 2],
+        s: f64,
+        term: impl Fn(&GaussianBump, [f64; 2]) -> f64,
+    ) -> f64 {
+        self.bumps
+            .iter()
+            .fold(0.0, |acc, g| acc + (g.weight / s) * term(g, q))
+    }
+}
+
+/// exp(−(x − μx)²/(2σx²) − (y − μy)²/(2σy²)).
+fn gaussian(g: &GaussianBump, q: [f64; 2]) -> f64 {
+    let dx = (q[0] - g.mean[0]) / g.sigma[0];
+    let dy = (q[1] - g.mean[1]) / g.sigma[1];
+    (-0.5 * (dx * dx + dy * dy)).exp()
+}
+
+/// ∫ gaussian dx = σx √(π/2) erf((x − μx)/(σx√2)) · exp(−(y − μy)²/(2σy²)).
+fn gaussian_x_antiderivative(g: &GaussianBump, q: [f64; 2]) -> f64 {
+    let c = (std::f64::consts::PI / 2.0).sqrt();
+    let dy = (q[1] - g.mean[1]) / g.sigma[1];
+    let ex = libm::erf((q[0] - g.mean[0]) / (g.sigma[0] * std::f64::consts::SQRT_2));
+    (-0.5 * dy * dy).exp() * g.sigma[0] * c * ex
+}
+
 impl Density for GaussianMixture {
     fn value(&self, q: [f64; 2]) -> f64 {
-        self.bumps.iter().fold(self.base, |acc, g| {
-            let dx = (q[0] - g.mean[0]) / g.sigma[0];
-            let dy = (q[1] - g.mean[1]) / g.sigma[1];
-            acc + g.weight * (-0.5 * (dx * dx + dy * dy)).exp()
-        })
+        self.bumps
+            .iter()
+            .fold(self.base, |acc, g| acc + g.weight * gaussian(g, q))
     }
 
     fn x_antiderivative(&self, q: [f64; 2]) -> f64 {
-        // ∫ exp(−(x − μ)²/(2σ²)) dx = σ √(π/2) erf((x − μ)/(σ√2)).
-        let c = (std::f64::consts::PI / 2.0).sqrt();
         self.bumps.iter().fold(self.base * q[0], |acc, g| {
-            let dy = (q[1] - g.mean[1]) / g.sigma[1];
-            let ex = libm::erf((q[0] - g.mean[0]) / (g.sigma[0] * std::f64::consts::SQRT_2));
-            acc + g.weight * (-0.5 * dy * dy).exp() * g.sigma[0] * c * ex
+            acc + g.weight * gaussian_x_antiderivative(g, q)
         })
     }
 
     fn constant(&self) -> Option<f64> {
         self.bumps.is_empty().then_some(self.base)
+    }
+
+    /// The largest of the base and the weights (1 if all vanish).
+    fn scale(&self) -> f64 {
+        let s = self.bumps.iter().fold(self.base, |m, g| m.max(g.weight));
+        if s > 0.0 { s } else { 1.0 }
+    }
+
+    fn scaled_value(&self, q: [f64; 2]) -> f64 {
+        let s = self.scale();
+        self.base / s + self.scaled_sum(q, s, gaussian)
+    }
+
+    fn scaled_x_antiderivative(&self, q: [f64; 2]) -> f64 {
+        let s = self.scale();
+        (self.base / s) * q[0] + self.scaled_sum(q, s, gaussian_x_antiderivative)
+    }
+
+    fn bumps(&self) -> &[GaussianBump] {
+        &self.bumps
     }
 }

@@ -1,7 +1,9 @@
 //! Boundary integrals on the arcs of the partition: Green's theorem in closed form for areas
-//! (φ = 1), and Gauss–Legendre quadrature for a general density (proofs/partition.md).
+//! (φ = 1, proofs/partition.md), and adaptive Gauss–Kronrod quadrature for a general density
+//! (proofs/quadrature.md).
 
 use super::density::Density;
+use super::quadrature::{self, ArcPath, Factor, Path, SegmentPath};
 use crate::kernel::{Ellipse, Segment};
 
 /// An arc's parameter range φ₁ → φ₂ (φ₂ > φ₁) with (cos, sin) at both ends, so the closed
@@ -56,65 +58,36 @@ pub fn segment_area(p: [f64; 2], q: [f64; 2]) -> f64 {
     0.5 * (p[0] * q[1] - p[1] * q[0])
 }
 
-/// Gauss–Legendre nodes and weights on [−1, 1], 8 points.
-const GL8: [(f64, f64); 8] = [
-    (-0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
-    (-0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (-0.525_532_409_916_329, 0.313_706_645_877_887_3),
-    (-0.183_434_642_495_649_8, 0.362_683_783_378_362),
-    (0.183_434_642_495_649_8, 0.362_683_783_378_362),
-    (0.525_532_409_916_329, 0.313_706_645_877_887_3),
-    (0.796_666_477_413_626_7, 0.222_381_034_453_374_47),
-    (0.960_289_856_497_536_3, 0.101_228_536_290_376_26),
-];
-
-fn gl8(f: &dyn Fn(f64) -> f64, a: f64, b: f64) -> f64 {
-    let (h, mid) = (0.5 * (b - a), 0.5 * (a + b));
-    h * GL8.iter().map(|(x, w)| w * f(mid + h * x)).sum::<f64>()
-}
-
-/// Adaptive 8-point Gauss–Legendre: an interval is accepted when its two halves agree with it to
-/// `tol` (absolute), else both halves are refined with `tol/2`. The error of an accepted
-/// interval is far below `tol` for smooth integrands (the halves' estimate is of order 16).
-pub fn adaptive_gl(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
-    fn rec(f: &dyn Fn(f64) -> f64, a: f64, b: f64, whole: f64, tol: f64, depth: u32) -> f64 {
-        let m = 0.5 * (a + b);
-        let (l, r) = (gl8(f, a, m), gl8(f, m, b));
-        if depth == 0 || (l + r - whole).abs() <= tol {
-            return l + r;
-        }
-        rec(f, a, m, l, 0.5 * tol, depth - 1) + rec(f, m, b, r, 0.5 * tol, depth - 1)
-    }
-    rec(f, a, b, gl8(f, a, b), tol, 30)
-}
-
-/// Absolute tolerance of the density integrals per unit of arc parameter.
-pub const DENSITY_TOL: f64 = 1e-12;
-
-/// ∫ Φ dy along the arc φ₁ → φ₂ of `e`, with ∂Φ/∂x = φ, by adaptive quadrature.
+/// ∫ Φ dy along the arc φ₁ → φ₂ of `e`, with ∂Φ/∂x = φ: the scaled Φ/S integrated by
+/// [`quadrature::integrate`], which resolves each bump of the density, then multiplied by S.
 pub fn ellipse_arc_density(e: &Ellipse, phi1: f64, phi2: f64, d: &dyn Density) -> f64 {
-    let m = e.matrix();
+    let path = ArcPath {
+        center: e.center(),
+        matrix: e.matrix(),
+    };
+    let m = path.matrix;
     let f = |phi: f64| {
         let (s, c) = phi.sin_cos();
         let dy = -m[1][0] * s + m[1][1] * c;
-        d.x_antiderivative(e.point(phi)) * dy
+        [d.scaled_x_antiderivative(path.point(phi)) * dy]
     };
-    adaptive_gl(
-        &f,
-        phi1,
-        phi2,
-        DENSITY_TOL * (phi2 - phi1).abs().max(1e-300),
-    )
+    let [v] = quadrature::integrate(&path, phi1, phi2, d.bumps(), Factor::XAntiderivative, &f);
+    d.scale() * v
 }
 
-/// ∫ Φ dy along the segment from `p` to `q`.
+/// ∫ Φ dy along the segment from `p` to `q`, as [`ellipse_arc_density`].
 pub fn segment_density(p: [f64; 2], q: [f64; 2], d: &dyn Density) -> f64 {
     let dy = q[1] - p[1];
     if dy == 0.0 {
         return 0.0;
     }
-    let f = |s: f64| d.x_antiderivative([p[0] + s * (q[0] - p[0]), p[1] + s * dy]) * dy;
-    adaptive_gl(&f, 0.0, 1.0, DENSITY_TOL)
+    let path = SegmentPath {
+        start: p,
+        direction: [q[0] - p[0], dy],
+    };
+    let f = |s: f64| [d.scaled_x_antiderivative(path.point(s)) * dy];
+    let [v] = quadrature::integrate(&path, 0.0, 1.0, d.bumps(), Factor::XAntiderivative, &f);
+    d.scale() * v
 }
 
 /// The piece of `s` between parameters `s1 < s2`.

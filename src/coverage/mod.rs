@@ -9,6 +9,7 @@ pub mod gradient;
 pub mod integrals;
 pub mod local;
 pub mod partition;
+pub mod quadrature;
 pub mod quality;
 pub mod region;
 pub mod swarm;

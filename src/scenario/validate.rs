@@ -130,6 +130,9 @@ fn density(d: &DensitySpec, problems: &mut Problems) -> Arc<dyn Density> {
                 base,
                 bumps: bumps.collect(),
             };
+            for (field, message) in mixture.problems() {
+                problems.push(format!("density.{field}"), message);
+            }
             Arc::new(mixture)
         }
     }

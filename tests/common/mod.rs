@@ -2,7 +2,10 @@
 //! random swarms in it.
 #![allow(dead_code)]
 
-use ptzcov::coverage::{Agent, AgentLimits, AgentState, CameraMode, Region, Swarm};
+use ptzcov::coverage::{
+    Agent, AgentLimits, AgentState, CameraMode, GaussianMixture, Region, Swarm,
+};
+use ptzcov::kernel::Ellipse;
 use std::f64::consts::PI;
 
 /// The paper's region Ω (NOTES.md), area 5.080875.
@@ -90,4 +93,100 @@ pub fn near_tangent_swarm(seed: u64, gap: f64, extra: usize) -> Swarm {
     let mut agents = vec![circle(c1, z1), circle(c2, z2)];
     agents.extend((0..extra).map(|_| random_agent(&mut rng, &region)));
     Swarm::new(region, agents, CameraMode::Ptz)
+}
+
+/// One panel of [`adaptive_simpson`]: its ends, the integrand at the ends and the middle, and
+/// Simpson's value.
+#[derive(Clone, Copy)]
+struct Simpson {
+    a: f64,
+    b: f64,
+    fa: f64,
+    fm: f64,
+    fb: f64,
+    whole: f64,
+}
+
+impl Simpson {
+    fn new(f: &dyn Fn(f64) -> f64, a: f64, fa: f64, b: f64, fb: f64) -> Self {
+        let fm = f(0.5 * (a + b));
+        let whole = (b - a) / 6.0 * (fa + 4.0 * fm + fb);
+        Simpson {
+            a,
+            b,
+            fa,
+            fm,
+            fb,
+            whole,
+        }
+    }
+
+    fn refine(self, f: &dyn Fn(f64) -> f64, tol: f64, depth: u32) -> f64 {
+        let m = 0.5 * (self.a + self.b);
+        let left = Simpson::new(f, self.a, self.fa, m, self.fm);
+        let right = Simpson::new(f, m, self.fm, self.b, self.fb);
+        let delta = left.whole + right.whole - self.whole;
+        if depth == 0 || delta.abs() <= 15.0 * tol {
+            return left.whole + right.whole + delta / 15.0;
+        }
+        left.refine(f, 0.5 * tol, depth - 1) + right.refine(f, 0.5 * tol, depth - 1)
+    }
+}
+
+/// Adaptive Simpson's rule on [a, b] to absolute tolerance `tol` (with the Richardson
+/// correction), depth at most 40: an independent reference for the quadrature.
+pub fn adaptive_simpson(f: &dyn Fn(f64) -> f64, a: f64, b: f64, tol: f64) -> f64 {
+    Simpson::new(f, a, f(a), b, f(b)).refine(f, tol, 40)
+}
+
+/// A brute-force reference for densities: ∫ φ over the ellipse `e`, by slices x = const whose
+/// y-integral is in closed form (erf of each bump along y), and the x-integral by
+/// [`adaptive_simpson`] in t with x = c_x + X sin t (smooth at the ends), from 64 pieces and a
+/// cut at every bump's μx.
+pub fn reference_ellipse_mass(e: &Ellipse, d: &GaussianMixture) -> f64 {
+    let (c, m) = (e.center(), e.matrix());
+    // Q = M⁻ᵀM⁻¹: (q − c)ᵀQ(q − c) ≤ 1 inside.
+    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let inv = [
+        [m[1][1] / det, -m[0][1] / det],
+        [-m[1][0] / det, m[0][0] / det],
+    ];
+    let q = |i: usize, j: usize| inv[0][i] * inv[0][j] + inv[1][i] * inv[1][j];
+    let (q11, q12, q22) = (q(0, 0), q(0, 1), q(1, 1));
+    let half_x = (m[0][0] * m[0][0] + m[0][1] * m[0][1]).sqrt();
+    let slice = |t: f64| {
+        let dx = half_x * t.sin();
+        let disc = (q12 * q12 * dx * dx - q22 * (q11 * dx * dx - 1.0))
+            .max(0.0)
+            .sqrt();
+        let (y1, y2) = (
+            c[1] + (-q12 * dx - disc) / q22,
+            c[1] + (-q12 * dx + disc) / q22,
+        );
+        let x = c[0] + dx;
+        let bumps: f64 = d
+            .bumps
+            .iter()
+            .map(|g| {
+                let s = g.sigma[1] * std::f64::consts::SQRT_2;
+                let ey = libm::erf((y2 - g.mean[1]) / s) - libm::erf((y1 - g.mean[1]) / s);
+                let ex = (-0.5 * ((x - g.mean[0]) / g.sigma[0]).powi(2)).exp();
+                g.weight * ex * g.sigma[1] * (PI / 2.0).sqrt() * ey
+            })
+            .sum();
+        (d.base * (y2 - y1) + bumps) * half_x * t.cos()
+    };
+    let mut cuts: Vec<f64> = (0..=64).map(|k| -0.5 * PI + PI * k as f64 / 64.0).collect();
+    for g in &d.bumps {
+        let u = (g.mean[0] - c[0]) / half_x;
+        if u.abs() < 1.0 {
+            cuts.push(u.asin());
+        }
+    }
+    cuts.sort_by(f64::total_cmp);
+    let scale = d.base.abs() + d.bumps.iter().map(|g| g.weight.abs()).sum::<f64>();
+    let tol = 1e-14 * scale * e.area() / cuts.len() as f64;
+    cuts.windows(2)
+        .map(|w| adaptive_simpson(&slice, w[0], w[1], tol))
+        .sum()
 }
