@@ -2,7 +2,8 @@
 //! one-sided derivatives at ties), its neighbours and its local computation; `check-gradient`
 //! compares the analytic gradient with finite differences and fails when they disagree.
 
-use ptzcov::coverage::{Partition, Swarm, gradient, neighbors};
+use ptzcov::coverage::check::check_gradient;
+use ptzcov::coverage::{AgentState, Partition, Swarm, gradient, neighbors};
 use ptzcov::io::load_scenario;
 use ptzcov::kernel::Kernel;
 use serde_json::{Value, json};
@@ -147,7 +148,19 @@ fn ties_show_both_one_sided_derivatives() {
     let check = success_json(&["check-gradient", path.to_str().unwrap(), "--json"]);
     assert_eq!(check["failures"], json!(0));
     let components = check["components"].as_array().unwrap();
-    assert!(components.iter().any(|c| c["left"].is_array()));
+    let kinds = |c: &Value| -> Vec<Value> {
+        c["differences"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|d| d["kind"].clone())
+            .collect()
+    };
+    assert!(
+        components
+            .iter()
+            .any(|c| kinds(c).contains(&json!("backward")))
+    );
 }
 
 #[test]
@@ -159,6 +172,7 @@ fn check_gradient_passes_on_the_case_studies() {
             [
                 "abs_tol",
                 "components",
+                "events",
                 "failures",
                 "max_relative_error",
                 "rel_tol"
@@ -170,15 +184,32 @@ fn check_gradient_passes_on_the_case_studies() {
         let components = report["components"].as_array().unwrap();
         let agents = swarm(&data(name)).agents.len();
         assert_eq!(components.len(), 6 * agents);
+        let events = components
+            .iter()
+            .filter(|c| c["event"] == json!(true))
+            .count();
+        assert_eq!(report["events"], json!(events));
         for (k, c) in components.iter().enumerate() {
+            assert_eq!(keys(c), ["agent", "differences", "event", "ok", "state"]);
             assert_eq!(c["agent"], json!(k / 6));
             assert_eq!(c["state"], json!(STATES[k % 6]));
-            let (a, n) = (num(&c["analytic"]), num(&c["numeric"]));
-            let (rel, abs) = (num(&c["relative_error"]), num(&c["absolute_error"]));
-            assert_eq!(abs, (a - n).abs());
-            assert!(rel <= 1e-6 || abs <= 1e-9, "{name}: {c}");
-            assert!(num(&c["step"]) > 0.0);
             assert_eq!(c["ok"], json!(true));
+            for d in c["differences"].as_array().unwrap() {
+                let (a, n) = (num(&d["analytic"]), num(&d["numeric"]));
+                let (rel, abs) = (num(&d["relative_error"]), num(&d["absolute_error"]));
+                assert_eq!(abs, (a - n).abs());
+                if d["compared"] == json!(true) {
+                    assert!(
+                        rel <= 1e-6 || abs <= 1e-9f64.max(num(&d["allowance"])),
+                        "{name}: {c}"
+                    );
+                }
+                assert!(num(&d["step"]) > 0.0);
+                assert_eq!(d["ok"], json!(true));
+                if c["event"] == json!(false) {
+                    assert_eq!(num(&d["allowance"]), 0.0);
+                }
+            }
         }
         assert!(num(&report["max_relative_error"]) <= 1e-6);
     }
@@ -240,5 +271,126 @@ fn bad_input_exits_2_with_nothing_on_stdout() {
     assert!(
         stderr.contains("agents[0].z: 9.1 is outside its limits"),
         "{stderr}"
+    );
+}
+
+/// The states of a `trajectory.csv` (one row per recorded step: time, then x, y, z, θ, h, δ of
+/// each agent).
+fn trajectory_states(path: &Path) -> Vec<Vec<AgentState>> {
+    let text = std::fs::read_to_string(path).expect("trajectory.csv");
+    text.lines()
+        .skip(1)
+        .map(|line| {
+            let v: Vec<f64> = line
+                .split(',')
+                .map(|x| x.parse().expect("a number"))
+                .collect();
+            v[1..]
+                .chunks(6)
+                .map(|c| AgentState::from_array(c.try_into().expect("six states")))
+                .collect()
+        })
+        .collect()
+}
+
+/// What checking many states found.
+#[derive(Debug, Default)]
+struct Sweep {
+    states: usize,
+    components: usize,
+    events: usize,
+    failures: Vec<String>,
+    largest_allowance: f64,
+}
+
+/// `check_gradient` (the default tolerances of `check-gradient`) on every state of `states` for
+/// the agents and limits of `scenario`, on all cores.
+fn sweep(scenario: &Swarm, states: &[Vec<AgentState>], label: &str) -> Sweep {
+    let threads = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let parts: Vec<Sweep> = std::thread::scope(|scope| {
+        let workers: Vec<_> = (0..threads)
+            .map(|t| {
+                scope.spawn(move || {
+                    let mut out = Sweep::default();
+                    for (row, st) in states.iter().enumerate().skip(t).step_by(threads) {
+                        let mut s = scenario.clone();
+                        for (a, x) in s.agents.iter_mut().zip(st) {
+                            a.state = *x;
+                        }
+                        let checks = check_gradient(&s, 1e-6, 1e-9);
+                        out.states += 1;
+                        out.components += checks.len();
+                        for c in &checks {
+                            out.events += c.event as usize;
+                            for d in c.differences.iter().filter(|d| d.compared) {
+                                out.largest_allowance = out.largest_allowance.max(d.allowance);
+                            }
+                            if !c.ok {
+                                out.failures.push(format!("{label} row {row}: {c:?}"));
+                            }
+                        }
+                    }
+                    out
+                })
+            })
+            .collect();
+        workers.into_iter().map(|w| w.join().unwrap()).collect()
+    });
+    parts.into_iter().fold(Sweep::default(), |mut a, b| {
+        a.states += b.states;
+        a.components += b.components;
+        a.events += b.events;
+        a.failures.extend(b.failures);
+        a.largest_allowance = a.largest_allowance.max(b.largest_allowance);
+        a
+    })
+}
+
+/// `check-gradient` passes on every recorded state of both `reproduce` PTZ runs (about 10⁴
+/// states, 10 minutes on two cores in release). Run with
+/// `cargo test --release --test cli_gradient -- --ignored check_gradient_passes_on_every_reproduce_state --nocapture`.
+#[test]
+#[ignore]
+fn check_gradient_passes_on_every_reproduce_state() {
+    let dir = scratch("reproduce_sweep");
+    success(&["reproduce", "--out", dir.to_str().unwrap()]);
+    let start = std::time::Instant::now();
+    let mut failures = Vec::new();
+    for (case, file) in [("I", "case_study_I.json"), ("II", "case_study_II.json")] {
+        let states = trajectory_states(&dir.join(format!("{case}-ptz")).join("trajectory.csv"));
+        let found = sweep(&swarm(&data(file)), &states, &format!("{case}-ptz"));
+        println!(
+            "{case}-ptz: {} states, {} components, {} with an event, {} failures, largest \
+             allowance {:.1e}; {:.0} s so far",
+            found.states,
+            found.components,
+            found.events,
+            found.failures.len(),
+            found.largest_allowance,
+            start.elapsed().as_secs_f64()
+        );
+        assert_eq!(found.states, states.len());
+        failures.extend(found.failures);
+    }
+    assert!(failures.is_empty(), "{}", failures.join("\n"));
+}
+
+/// A sample of the states of both `reproduce` PTZ runs (tests/data/reproduce_states_*.csv:
+/// rows of their trajectory.csv, among them states next to contact events): check-gradient
+/// passes on each; see the ignored test below for all of them.
+#[test]
+fn check_gradient_passes_on_sampled_reproduce_states() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data");
+    let mut events = 0;
+    for (case, file) in [("I", "case_study_I.json"), ("II", "case_study_II.json")] {
+        let states = trajectory_states(&dir.join(format!("reproduce_states_{case}-ptz.csv")));
+        assert!(states.len() >= 10);
+        let found = sweep(&swarm(&data(file)), &states, &format!("{case}-ptz sample"));
+        assert!(found.failures.is_empty(), "{}", found.failures.join("\n"));
+        events += found.events;
+    }
+    assert!(
+        events > 0,
+        "the sample includes states next to contact events"
     );
 }

@@ -2,7 +2,7 @@
 //! as an aligned table or as JSON.
 
 use super::{EXIT_CHECK_FAILED, Failure};
-use crate::coverage::check::{ComponentCheck, check_gradient};
+use crate::coverage::check::{ComponentCheck, Kind, check_gradient};
 use clap::Args;
 use serde::Serialize;
 use std::fmt::Write;
@@ -29,26 +29,18 @@ pub struct CheckGradientArgs {
 pub struct CheckReport {
     /// Every state of every agent, agent by agent in state order.
     pub components: Vec<ComponentCheck>,
-    /// The largest relative error among the derivatives (right ones and, at kinks, left ones)
-    /// larger than `abs_tol` analytically or numerically; 0 if there are none. A derivative that
-    /// vanishes has a relative error near 1 between, say, 1e-17 and 0, which says nothing.
+    /// The largest relative error among the compared estimates larger than `abs_tol`
+    /// analytically or numerically; 0 if there are none. A derivative that vanishes has a
+    /// relative error near 1 between, say, 1e-17 and 0, which says nothing.
     pub max_relative_error: f64,
     /// How many components fail the tolerance.
     pub failures: usize,
+    /// How many components have a contact event within their stencil.
+    pub events: usize,
     /// The relative tolerance.
     pub rel_tol: f64,
     /// The absolute tolerance.
     pub abs_tol: f64,
-}
-
-/// |a − n| / max(|a|, |n|), 0 when both vanish: the relative error of [`ComponentCheck`].
-fn relative(a: f64, n: f64) -> f64 {
-    let scale = a.abs().max(n.abs());
-    if scale == 0.0 {
-        0.0
-    } else {
-        (a - n).abs() / scale
-    }
 }
 
 impl CheckReport {
@@ -56,12 +48,13 @@ impl CheckReport {
     pub fn new(components: Vec<ComponentCheck>, rel_tol: f64, abs_tol: f64) -> Self {
         let max_relative_error = components
             .iter()
-            .flat_map(|c| std::iter::once([c.analytic, c.numeric]).chain(c.left))
-            .filter(|[a, n]| a.abs().max(n.abs()) > abs_tol)
-            .map(|[a, n]| relative(a, n))
+            .flat_map(|c| c.differences.iter())
+            .filter(|d| d.compared && d.analytic.abs().max(d.numeric.abs()) > abs_tol)
+            .map(|d| d.relative_error)
             .fold(0.0, f64::max);
         CheckReport {
             failures: components.iter().filter(|c| !c.ok).count(),
+            events: components.iter().filter(|c| c.event).count(),
             components,
             max_relative_error,
             rel_tol,
@@ -69,44 +62,57 @@ impl CheckReport {
         }
     }
 
-    /// The aligned table: one row per component, a second row for the left derivative where H
-    /// has a kink, and a closing line with the totals.
+    /// The aligned table: one row per estimate (the state, `(right)` for a forward
+    /// difference, `(left)` for a backward one, `(mean)` for a central one at a kink), and a
+    /// closing line with the totals. A row ends in `event` at a contact event, `not compared`
+    /// for an estimate that could not be trusted there, and `FAIL` when its component fails.
     pub fn table(&self) -> String {
         let mut out = format!(
-            "{:>5}  {:<13}  {:>16}  {:>16}  {:>7}  {:>9}  {:>9}\n",
+            "{:>5}  {:<14}  {:>16}  {:>16}  {:>7}  {:>9}  {:>9}\n",
             "agent", "state", "analytic", "numeric", "step", "rel. err", "abs. err"
         );
-        let mut row = |agent: usize, state: &str, a: f64, n: f64, step: &str, ok: bool| {
-            let _ = writeln!(
-                out,
-                "{agent:>5}  {state:<13}  {a:>16.9e}  {n:>16.9e}  {step:>7}  {:>9.2e}  {:>9.2e}{}",
-                relative(a, n),
-                (a - n).abs(),
-                if ok { "" } else { "  FAIL" }
-            );
-        };
         for c in &self.components {
-            let step = format!("{:.0e}", c.step);
-            match c.left {
-                None => row(c.agent, c.state, c.analytic, c.numeric, &step, c.ok),
-                Some([a, n]) => {
-                    let (right, left) = (
-                        format!("{} (right)", c.state),
-                        format!("{} (left)", c.state),
-                    );
-                    row(c.agent, &right, c.analytic, c.numeric, &step, c.ok);
-                    row(c.agent, &left, a, n, &step, c.ok);
-                }
+            let kink = c.differences.len() > 1;
+            for d in &c.differences {
+                let side = match (d.kind, kink) {
+                    (Kind::Forward, _) => " (right)",
+                    (Kind::Backward, _) => " (left)",
+                    (Kind::Central, true) => " (mean)",
+                    (Kind::Central, false) => "",
+                };
+                let notes = [
+                    (c.event, "event"),
+                    (!d.compared, "not compared"),
+                    (!c.ok, "FAIL"),
+                ];
+                let _ = writeln!(
+                    out,
+                    "{:>5}  {:<14}  {:>16.9e}  {:>16.9e}  {:>7}  {:>9.2e}  {:>9.2e}{}",
+                    c.agent,
+                    format!("{}{side}", c.state),
+                    d.analytic,
+                    d.numeric,
+                    format!("{:.0e}", d.step),
+                    d.relative_error,
+                    d.absolute_error,
+                    notes
+                        .iter()
+                        .filter(|(on, _)| *on)
+                        .map(|(_, n)| format!("  {n}"))
+                        .collect::<String>()
+                );
             }
         }
         let _ = writeln!(
             out,
-            "{} components, {} outside the tolerance (relative {:e}, absolute {:e}); largest \
-             relative error of a derivative beyond the absolute tolerance {:.2e}",
+            "{} components, {} outside the tolerance (relative {:e}, absolute {:e}), {} with a \
+             contact event within the stencil; largest relative error of a compared derivative \
+             beyond the absolute tolerance {:.2e}",
             self.components.len(),
             self.failures,
             self.rel_tol,
             self.abs_tol,
+            self.events,
             self.max_relative_error
         );
         out
