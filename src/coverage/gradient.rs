@@ -487,7 +487,12 @@ impl AppearingSegment {
             }
             let m = others
                 .iter()
-                .filter(|(e, _)| kernel.point_side(q, &Curve::Ellipse(*e)) != Side::Outside)
+                .filter(|(e, _)| {
+                    matches!(
+                        kernel.point_side(q, &Curve::Ellipse(*e)),
+                        Ok(Side::Inside | Side::On)
+                    )
+                })
                 .fold(0.0, |m: f64, &(_, f)| m.max(f));
             let gain = (fi - m).max(0.0);
             if gain > 0.0 {
