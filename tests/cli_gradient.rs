@@ -301,6 +301,10 @@ struct Sweep {
     events: usize,
     failures: Vec<String>,
     largest_allowance: f64,
+    /// Components whose compared estimates needed an allowance beyond the tolerance.
+    loose: usize,
+    /// The largest allowance relative to the compared derivative (or to abs_tol).
+    largest_relative_allowance: f64,
 }
 
 /// `check_gradient` (the default tolerances of `check-gradient`) on every state of `states` for
@@ -322,9 +326,17 @@ fn sweep(scenario: &Swarm, states: &[Vec<AgentState>], label: &str) -> Sweep {
                         out.components += checks.len();
                         for c in &checks {
                             out.events += c.event as usize;
-                            for d in c.differences.iter().filter(|d| d.compared) {
+                            let compared = c.differences.iter().filter(|d| d.compared);
+                            let mut loose = false;
+                            for d in compared {
+                                let tol = (1e-6 * d.analytic.abs()).max(1e-9);
+                                loose |= d.allowance > tol;
                                 out.largest_allowance = out.largest_allowance.max(d.allowance);
+                                out.largest_relative_allowance = out
+                                    .largest_relative_allowance
+                                    .max(d.allowance / d.analytic.abs().max(1e-9));
                             }
+                            out.loose += loose as usize;
                             if !c.ok {
                                 out.failures.push(format!("{label} row {row}: {c:?}"));
                             }
@@ -342,6 +354,10 @@ fn sweep(scenario: &Swarm, states: &[Vec<AgentState>], label: &str) -> Sweep {
         a.events += b.events;
         a.failures.extend(b.failures);
         a.largest_allowance = a.largest_allowance.max(b.largest_allowance);
+        a.loose += b.loose;
+        a.largest_relative_allowance = a
+            .largest_relative_allowance
+            .max(b.largest_relative_allowance);
         a
     })
 }
@@ -360,13 +376,16 @@ fn check_gradient_passes_on_every_reproduce_state() {
         let states = trajectory_states(&dir.join(format!("{case}-ptz")).join("trajectory.csv"));
         let found = sweep(&swarm(&data(file)), &states, &format!("{case}-ptz"));
         println!(
-            "{case}-ptz: {} states, {} components, {} with an event, {} failures, largest \
-             allowance {:.1e}; {:.0} s so far",
+            "{case}-ptz: {} states, {} components, {} with an event, {} failures; {} compared \
+             with an allowance beyond the tolerance, the largest {:.1e} ({:.1e} of its \
+             derivative); {:.0} s so far",
             found.states,
             found.components,
             found.events,
             found.failures.len(),
+            found.loose,
             found.largest_allowance,
+            found.largest_relative_allowance,
             start.elapsed().as_secs_f64()
         );
         assert_eq!(found.states, states.len());

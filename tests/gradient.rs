@@ -9,7 +9,7 @@
 
 mod common;
 
-use common::{Rng, near_tangent_swarm, paper_limits, paper_region, random_swarm};
+use common::{Rng, along, near_tangent_swarm, paper_limits, paper_region, random_swarm};
 use ptzcov::arrangement::Placement;
 use ptzcov::coverage::check::{check_gradient, richardson};
 use ptzcov::coverage::gradient::arc_flux;
@@ -24,21 +24,6 @@ use std::sync::Arc;
 
 const REL: f64 = 1e-6;
 const ABS: f64 = 1e-9;
-
-fn objective(s: &Swarm) -> f64 {
-    Partition::new(s, &Kernel::new()).objective()
-}
-
-/// H as a function of an offset of agent i's state component k.
-fn along(s: &Swarm, i: usize, k: usize) -> impl Fn(f64) -> f64 + '_ {
-    move |eps| {
-        let mut t = s.clone();
-        let mut x = t.agents[i].state.to_array();
-        x[k] += eps;
-        t.agents[i].state = AgentState::from_array(x);
-        objective(&t)
-    }
-}
 
 fn assert_matches(analytic: f64, numeric: f64, what: &str) {
     let abs = (analytic - numeric).abs();

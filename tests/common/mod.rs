@@ -2,10 +2,11 @@
 //! random swarms in it.
 #![allow(dead_code)]
 
+use ptzcov::coverage::Partition;
 use ptzcov::coverage::{
     Agent, AgentLimits, AgentState, CameraMode, GaussianMixture, Region, Swarm,
 };
-use ptzcov::kernel::Ellipse;
+use ptzcov::kernel::{Ellipse, Kernel};
 use std::f64::consts::PI;
 
 /// The paper's region Ω (NOTES.md), area 5.080875.
@@ -93,6 +94,22 @@ pub fn near_tangent_swarm(seed: u64, gap: f64, extra: usize) -> Swarm {
     let mut agents = vec![circle(c1, z1), circle(c2, z2)];
     agents.extend((0..extra).map(|_| random_agent(&mut rng, &region)));
     Swarm::new(region, agents, CameraMode::Ptz)
+}
+
+/// The exact H of a swarm.
+pub fn objective(s: &Swarm) -> f64 {
+    Partition::new(s, &Kernel::new()).objective()
+}
+
+/// H as a function of an offset of agent i's state component k.
+pub fn along(s: &Swarm, i: usize, k: usize) -> impl Fn(f64) -> f64 + '_ {
+    move |eps| {
+        let mut t = s.clone();
+        let mut x = t.agents[i].state.to_array();
+        x[k] += eps;
+        t.agents[i].state = AgentState::from_array(x);
+        objective(&t)
+    }
 }
 
 /// One panel of [`adaptive_simpson`]: its ends, the integrand at the ends and the middle, and

@@ -5,7 +5,7 @@
 //! `cases/`; each expected value comes from an independent computation: a brute-force integral
 //! of the density, a closed form, or finite differences at safe steps computed here.
 
-use crate::common::reference_ellipse_mass;
+use crate::common::{along, objective, reference_ellipse_mass};
 use ptzcov::coverage::check::{check_component, check_gradient};
 use ptzcov::coverage::{AgentState, GaussianMixture, Partition, Swarm, gradient};
 use ptzcov::io::load_scenario;
@@ -22,21 +22,6 @@ fn case(name: &str) -> PathBuf {
 
 fn swarm(name: &str) -> Swarm {
     load_scenario(&case(name)).expect("a valid scenario").swarm
-}
-
-fn objective(s: &Swarm) -> f64 {
-    Partition::new(s, &Kernel::new()).objective()
-}
-
-/// H with agent i's state k offset by `eps`.
-fn along(s: &Swarm, i: usize, k: usize) -> impl Fn(f64) -> f64 + '_ {
-    move |eps| {
-        let mut t = s.clone();
-        let mut x = t.agents[i].state.to_array();
-        x[k] += eps;
-        t.agents[i].state = AgentState::from_array(x);
-        objective(&t)
-    }
 }
 
 /// Central difference at h, once Richardson-extrapolated: error O(h⁴).
