@@ -1,8 +1,8 @@
 //! Adaptive Gauss–Kronrod quadrature for the density integrals along arcs and segments
 //! (proofs/quadrature.md): the path is first cut so that every Gaussian bump of the density is
-//! resolved on its own scale wherever it matters, then the panel with the largest error
-//! estimate is bisected until the estimates meet a tolerance relative to the integral's scale,
-//! within a fixed budget of panels.
+//! resolved on its own scale wherever it matters (within ±2σ per panel), then the panel with the
+//! largest error estimate is bisected until the estimates meet a tolerance relative to the
+//! integral's scale, within a fixed budget of panels.
 
 use super::density::GaussianBump;
 
@@ -26,7 +26,7 @@ const MAX_DEPTH: u32 = 60;
 const REACH: f64 = 9.0;
 
 /// The largest extent, in standard deviations, of a resolved panel about its middle.
-const RESOLUTION: f64 = 1.0;
+const RESOLUTION: f64 = 2.0;
 
 /// A parametrized path t ↦ p(t) with bounds on how far it strays over a parameter interval.
 pub trait Path {

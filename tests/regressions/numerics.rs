@@ -337,3 +337,29 @@ fn a_wrong_gradient_still_fails_near_an_event() {
         }
     }
 }
+
+/// A density outside the supported range (σ in [1e-150, 1e150], base + Σ weights finite) is a
+/// validation error naming the field; 1e308 alone is inside it (it is computed, above).
+#[test]
+fn density_outside_its_range_is_a_named_error() {
+    let file = ptzcov::io::read_scenario(&case("density_weight_1e308_hang")).unwrap();
+    assert!(file.validate().is_ok());
+    let mut twice = file.clone();
+    let c = twice.density.components[0].clone();
+    twice.density.components.push(c);
+    let mut narrow = file.clone();
+    narrow.density.components[0].sigma[1] = 1e-200;
+    for (f, field, says) in [
+        (twice, "density.components[1].weight", "largest f64"),
+        (narrow, "density.components[0].sigma[1]", "supported range"),
+    ] {
+        let e = f.validate().expect_err("outside the range");
+        assert!(
+            e.problems
+                .iter()
+                .any(|p| p.field == field && p.message.contains(says)),
+            "{:?}",
+            e.problems
+        );
+    }
+}
