@@ -345,7 +345,7 @@ fn density_outside_its_range_is_a_named_error() {
     let file = ptzcov::io::read_scenario(&case("density_weight_1e308_hang")).unwrap();
     assert!(file.validate().is_ok());
     let mut twice = file.clone();
-    let c = twice.density.components[0].clone();
+    let c = twice.density.components[0];
     twice.density.components.push(c);
     let mut narrow = file.clone();
     narrow.density.components[0].sigma[1] = 1e-200;
