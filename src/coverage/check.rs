@@ -326,24 +326,44 @@ impl Component<'_> {
         samples.iter().all(|s| s.comb == self.center.comb)
     }
 
+    /// |H| at the state (1 if it vanishes): differences are formed of H/|H| and scaled back,
+    /// so that nothing overflows when H is near the largest `f64`.
+    fn size(&self) -> f64 {
+        let h = self.center.value.abs();
+        if h > 0.0 && h.is_finite() { h } else { 1.0 }
+    }
+
+    /// `e` of H/|H| as an estimate of H.
+    fn unscaled(&self, e: Estimate) -> Estimate {
+        let s = self.size();
+        Estimate {
+            value: s * e.value,
+            spread: s * e.spread,
+            error: s * e.error,
+            ..e
+        }
+    }
+
     fn one_sided(&self, samples: &[Sample], side: f64) -> Estimate {
-        let steps: Vec<f64> = samples.iter().map(|s| s.offset.abs()).collect();
+        let (c, s) = (self.center.value, self.size());
+        let steps: Vec<f64> = samples.iter().map(|x| x.offset.abs()).collect();
         let ds: Vec<f64> = samples
             .iter()
-            .map(|s| side * (s.value - self.center.value) / s.offset.abs())
+            .map(|x| side * (x.value / s - c / s) / x.offset.abs())
             .collect();
-        extrapolate(&ds, &steps, 2.0, self.center.value)
+        self.unscaled(extrapolate(&ds, &steps, 2.0, c / s))
     }
 
     /// Central differences; `factor` 4 where H is smooth over the stencil, 2 across a kink.
     fn central(&self, plus: &[Sample], minus: &[Sample], factor: f64) -> Estimate {
+        let (c, s) = (self.center.value, self.size());
         let ds: Vec<f64> = plus
             .iter()
             .zip(minus)
-            .map(|(p, m)| (p.value - m.value) / (p.offset - m.offset))
+            .map(|(p, m)| (p.value / s - m.value / s) / (p.offset - m.offset))
             .collect();
-        let steps: Vec<f64> = plus.iter().map(|s| s.offset).collect();
-        extrapolate(&ds, &steps, factor, self.center.value)
+        let steps: Vec<f64> = plus.iter().map(|x| x.offset).collect();
+        self.unscaled(extrapolate(&ds, &steps, factor, c / s))
     }
 
     /// A candidate at an event: compared if its error bound u is small enough, with the

@@ -80,7 +80,7 @@ fn mixture(name: &str) -> GaussianMixture {
 
 /// `density_weight_1e10_hang`, `density_weight_1e308_hang` (no result after 300 s / 600 s): the
 /// quadrature works on φ/S with a tolerance relative to S, so a weight costs nothing, and H is
-/// the brute-force integral to 1e-12.
+/// the brute-force integral to 1e-12; check-gradient passes on them.
 #[test]
 fn huge_density_weights_give_h_without_hanging() {
     for name in ["density_weight_1e10_hang", "density_weight_1e308_hang"] {
@@ -90,6 +90,13 @@ fn huge_density_weights_give_h_without_hanging() {
         assert!(
             h.is_finite() && close(h, expect, 1e-12, 0.0),
             "{name}: {h} vs {expect}"
+        );
+        // check-gradient differences H/|H|, so nothing overflows near the largest f64.
+        let checks = check_gradient(&s, 1e-6, 1e-9);
+        assert!(
+            checks.iter().all(|c| c.ok),
+            "{name}: {:?}",
+            checks.iter().find(|c| !c.ok)
         );
     }
 }
