@@ -19,9 +19,10 @@
 //! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides, `orient2d`; the [`kernel::ConicKernel`] seam with the certified [`kernel::Kernel`] and the plain [`kernel::FloatKernel`] | — |
 //! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, and the order around each vertex | — |
 //! | [`coverage::partition`] | cells W_i, common regions W_c^l, neutral region O, their loops, areas by Green's theorem, H | eqs. (14)–(18) |
-//! | [`coverage::integrals`] | closed-form arc integrals and Gauss–Legendre quadrature for a density | — |
-//! | [`coverage::gradient`](mod@coverage::gradient) | ∂H/∂X_i, one-sided at ties of quality | eqs. (18)–(22), corrected in proofs/gradient.md |
-//! | [`coverage::check`] | finite differences of the exact H with Richardson extrapolation | — |
+//! | [`coverage::integrals`] | closed-form arc integrals; density integrals along arcs and edges of Ω | — |
+//! | [`coverage::quadrature`] | Gauss–Kronrod quadrature that resolves every Gaussian bump, tolerance relative to the density's scale (proofs/quadrature.md) | — |
+//! | [`coverage::gradient`](mod@coverage::gradient) | ∂H/∂X_i, one-sided at ties of quality, at identical footprints and where r equals a minor semi-axis | eqs. (18)–(22), corrected in proofs/gradient.md |
+//! | [`coverage::check`] | finite differences of the exact H with Richardson extrapolation, aware of contact events within the stencil | — |
 //! | [`coverage::local`] | each agent's own computation from its neighbours N_i | eq. (17), remarks |
 //! | [`coverage::baseline`] | the reference code's method: polygons and polygon clipping | — |
 //! | [`sim`] | the simulator: u = K·∇H with the constraints kept, fixed or monotone steps | eqs. (7)–(11), (18)–(22) |
