@@ -256,6 +256,9 @@ struct Scratch {
     vertices: Vec<usize>,
     refined: Vec<RefinedParam>,
     params: Vec<ParamRef>,
+    /// Per vertex, the first ellipse curve that refined it and the point's (cos, sin) there:
+    /// the other ellipses through the vertex project this one point.
+    anchors: Vec<Option<(usize, [f64; 2])>>,
 }
 
 /// `neighbors` as ranges into one list: the curves each curve was paired with.
@@ -493,7 +496,10 @@ impl Arrangement {
             points: Vec::new(),
             point_offsets: Vec::new(),
         };
-        let mut scratch = Scratch::default();
+        let mut scratch = Scratch {
+            anchors: vec![None; arr.vertices.len()],
+            ..Scratch::default()
+        };
         for c in 0..arr.curves.len() {
             let ps = &positions[curve_positions[c].clone()];
             scratch.vertices.clear();
@@ -574,12 +580,22 @@ impl Arrangement {
         scratch
             .params
             .extend(ps.iter().map(|p| col.param_ref(&p.inc)));
-        for pos in ps {
+        for (pos, &v) in ps.iter().zip(&scratch.vertices) {
             let at = col.param(&pos.inc);
             let r = match &curve {
-                Curve::Ellipse(e) => {
-                    kernel.refine(e, &self.curves[pos.inc.other as usize].curve, at)
-                }
+                Curve::Ellipse(e) => match scratch.anchors[v] {
+                    Some((a, u)) => {
+                        let Curve::Ellipse(from) = &self.curves[a].curve else {
+                            unreachable!("anchors are ellipses")
+                        };
+                        kernel.project(e, from, u, at)
+                    }
+                    None => {
+                        let r = kernel.refine(e, &self.curves[pos.inc.other as usize].curve, at);
+                        scratch.anchors[v] = Some((c, r.cos_sin));
+                        r
+                    }
+                },
                 Curve::Segment(_) => RefinedParam {
                     key: at.key(),
                     angle: at.key(),

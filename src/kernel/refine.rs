@@ -148,6 +148,23 @@ impl Form {
 /// path, refined to 2⁻⁶⁰ relative.
 const TIGHT: f64 = 8.0 * f64::EPSILON;
 
+/// The key of the direction u = |u|·(cos φ, sin φ), u ≠ 0: κ = t = tan(φ/2) = u_y/(|u| + u_x)
+/// on the right half; on the left |t| > 1 and κ = ±2 − 1/t with 1/t = u_y/(|u| − u_x), free of
+/// cancellation on either half (κ(π) = 2).
+fn key_of_direction(u: [f64; 2]) -> f64 {
+    let r = u[0].hypot(u[1]);
+    if u[0] >= 0.0 {
+        u[1] / (r + u[0])
+    } else {
+        let inv_t = u[1] / (r - u[0]);
+        if u[1] >= 0.0 {
+            2.0 - inv_t
+        } else {
+            -2.0 - inv_t
+        }
+    }
+}
+
 impl Kernel {
     /// The parameter `p` of ellipse `on` at a simple common point with `other`, to `f64`
     /// precision: safeguarded Newton iteration on `other`'s implicit form pulled back to `on`,
@@ -171,6 +188,40 @@ impl Kernel {
             return RefinedParam::at_key(p.key());
         }
         RefinedParam::at_key(newton(&Form::new(on, other), p.key(), lo, hi))
+    }
+
+    /// The parameter `p` of ellipse `on` at a common point already refined on another ellipse
+    /// `from` (the point c_from + M_from·u_from): the direction of M_on⁻¹(p − c_on), computed from
+    /// the small offset (c_from − c_on) + M_from·u_from, kept inside `p`'s certified enclosure.
+    ///
+    /// Every curve through a vertex then integrates up to one and the same point, so boundary
+    /// loops close to rounding even where the curves cross at a shallow angle and each curve's own
+    /// refinement would slide along it (proofs/partition.md, "Arc end points").
+    pub fn project(
+        &self,
+        on: &Ellipse,
+        from: &Ellipse,
+        u_from: [f64; 2],
+        p: &Param,
+    ) -> RefinedParam {
+        let (lo, hi) = p.enclosure();
+        if hi - lo <= TIGHT {
+            return RefinedParam::at_key(p.key());
+        }
+        let (c, m) = (on.center(), on.matrix());
+        let mf = from.matrix();
+        let cf = from.center();
+        let d = [0, 1].map(|k| (cf[k] - c[k]) + (mf[k][0] * u_from[0] + mf[k][1] * u_from[1]));
+        // adj(M)·d has the direction of M⁻¹·d (det M > 0).
+        let u = [
+            m[1][1] * d[0] - m[0][1] * d[1],
+            -m[1][0] * d[0] + m[0][0] * d[1],
+        ];
+        let key = key_of_direction(u);
+        if !key.is_finite() {
+            return RefinedParam::at_key(p.key());
+        }
+        RefinedParam::at_key(key.clamp(lo, hi))
     }
 }
 
@@ -229,6 +280,15 @@ mod tests {
             for i in 0..2 {
                 assert!(((b[i] - a[i]) / (2.0 * h) - du[i]).abs() < 1e-6, "{k} {i}");
             }
+        }
+    }
+
+    #[test]
+    fn key_of_direction_inverts_the_unit_point() {
+        for k in [-1.99, -1.5, -1.0, -0.3, 0.0, 0.7, 1.0, 1.2, 1.999] {
+            let (u, _) = unit_point(k);
+            let back = key_of_direction([3.0 * u[0], 3.0 * u[1]]);
+            assert!((back - k).abs() < 1e-15, "{k} {back}");
         }
     }
 

@@ -102,9 +102,18 @@ fn a_chart_of_h_near_the_smallest_double_does_not_panic() {
     cli::success(&[&args[..], &["--t-final", "0.5", "--quiet"]].concat());
     let svg = std::fs::read_to_string(out.join("objective.svg")).unwrap();
     assert!(svg.starts_with("<svg ") && !svg.contains("NaN") && !svg.contains("inf"));
+    // H is tiny (a 1e-308 bump) but must be that of the final state: eval of final.json agrees.
     let summary: Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap()).unwrap();
-    assert_eq!(summary["final_H"].as_f64(), Some(1e-323));
+    let final_h = summary["final_H"].as_f64().expect("a number");
+    let report: Value = serde_json::from_str(&cli::success(&[
+        "eval",
+        text(&out.join("final.json")),
+        "--json",
+    ]))
+    .unwrap();
+    assert!(final_h > 0.0 && final_h < 1e-300, "{final_h}");
+    assert_eq!(report["H"].as_f64(), Some(final_h));
 }
 
 #[test]

@@ -251,3 +251,66 @@ fn partition_built_far_from_the_origin_keeps_exact_areas() {
     assert!((p.covered_area() + p.neutral_area - 16.0).abs() <= 1e-12 * 16.0);
     assert_eq!(p.check(&k), Ok(()));
 }
+
+/// Two copies of one tilted agent (found by the sampled duplicates of tests/gradient.rs), the
+/// first raised by 2⁻²⁶ in z: the two guaranteed ellipses then cross at an angle of about 10⁻⁸,
+/// where each curve's own refinement of a crossing slides along the curves by about 10⁻⁸. The
+/// loops must still close (one point per vertex, proofs/partition.md "Arc end points"), so the
+/// forward difference of H at that step matches the analytic right derivative. Before the fix,
+/// H was off by about 10⁻⁹ there and the difference quotient by a factor of 3.
+#[test]
+fn near_identical_footprints_close_their_loops() {
+    use ptzcov::coverage::{Agent, AgentLimits, AgentState, CameraMode};
+    let limits = |r| AgentLimits {
+        z_min: 0.3,
+        z_max: 1.8,
+        h_max: 0.8726646259971648,
+        delta_min: 0.2617993877991494,
+        delta_max: 0.6108652381980153,
+        r,
+    };
+    let twin = Agent {
+        state: AgentState {
+            x: 1.0372100340251427,
+            y: 0.5912128327364934,
+            z: 1.58006546637101,
+            theta: 1.2744304084860936,
+            h: -0.458985569894541,
+            delta: 0.287739716168759,
+        },
+        limits: limits(0.05187705860463626),
+    };
+    let third = Agent {
+        state: AgentState {
+            x: 1.643073354326558,
+            y: 0.46474194361652005,
+            z: 1.2489315111828596,
+            theta: 1.1727355860223465,
+            h: -0.45924211188894226,
+            delta: 0.5581165741785923,
+        },
+        limits: limits(0.07829768710850231),
+    };
+    let omega = ptzcov::coverage::Region::new(vec![
+        [0.0, 0.0],
+        [2.125, 0.0],
+        [2.9325, 1.5],
+        [2.975, 1.6],
+        [2.9325, 1.7],
+        [2.295, 2.1],
+        [0.85, 2.3],
+        [0.17, 1.2],
+    ])
+    .expect("the paper's region");
+    let mut swarm = Swarm::new(omega, vec![twin, twin, third], CameraMode::Ptz);
+    let k = Kernel::new();
+    let p0 = Partition::new(&swarm, &k);
+    let (h0, right) = (p0.objective(), gradient(&p0, &swarm)[0].right[2]);
+    let step = f64::powi(2.0, -26);
+    swarm.agents[0].state.z += step;
+    let quotient = (Partition::new(&swarm, &k).objective() - h0) / step;
+    assert!(
+        (quotient - right).abs() <= 1e-5 * right.abs(),
+        "difference quotient {quotient:e} vs right derivative {right:e}"
+    );
+}
