@@ -48,6 +48,7 @@
 
 pub mod arrangement;
 pub mod benchmark;
+pub mod certify;
 pub mod cli;
 pub mod coverage;
 pub mod io;

@@ -1,0 +1,217 @@
+//! Rigorous elementary functions in any [`Arith`]: atan by argument halving and its alternating
+//! series, sin and cos by reduction modulo π/2 and Taylor series with a Lagrange remainder, π by
+//! Machin's formula. Every remainder is added to the interval as `widen`, so the containment
+//! property carries over (proofs/enclosures.md §2).
+
+use super::big::Big;
+use super::interval::Arith;
+use rug::Rational;
+use std::collections::BTreeMap;
+use std::sync::Mutex;
+
+/// Σ_{n<N} (−1)ⁿ y^{2n+1}/(2n+1) for |y| ≤ ρ < 1, with N chosen so that the remainder bound
+/// ρ^{2N+1}/(2N+1) (alternating series with decreasing terms) is below the arithmetic's
+/// precision relative to ρ, and that bound added.
+fn atan_series<A: Arith>(y: &A) -> A {
+    let rho = y.mag();
+    assert!(rho < 0.5, "atan series: |y| ≤ {rho}");
+    if rho == 0.0 {
+        return y.clone();
+    }
+    let target = A::precision() * rho / 16.0;
+    let mut n = 1usize;
+    while rho.powi(2 * n as i32 + 1) / (2 * n + 1) as f64 > target {
+        n += 1;
+    }
+    // Remainder bound, rounded up: ρ^{2n+1}/(2n+1) computed in interval arithmetic.
+    let r = {
+        let p = A::exact(rho);
+        let mut pow = p.clone();
+        for _ in 0..2 * n {
+            pow = pow.mul(&p);
+        }
+        pow.div(&A::exact((2 * n + 1) as f64)).hi()
+    };
+    let y2 = y.square();
+    let coef = |k: usize| {
+        let c = A::exact(1.0).div(&A::exact((2 * k + 1) as f64));
+        if k % 2 == 0 { c } else { c.neg() }
+    };
+    let mut acc = coef(n - 1);
+    for k in (0..n - 1).rev() {
+        acc = coef(k).add(&y2.mul(&acc));
+    }
+    y.mul(&acc).widen(r)
+}
+
+/// atan x for any real interval x: three halvings y ↦ y/(1 + √(1 + y²)) (atan y = 2 atan of
+/// the result) bring |x| ≤ 1 below tan(π/32) < 0.1, |x| ≤ 2⁶⁴ below 0.5 after a few more.
+///
+/// ```
+/// use ptzcov::certify::{Arith, Iv, elementary::atan};
+/// let quarter = atan(&Iv::exact(1.0)).scale(4.0);
+/// assert!(quarter.lo() <= std::f64::consts::PI && std::f64::consts::PI <= quarter.hi() + 1e-15);
+/// assert!(quarter.width() < 1e-14);
+/// ```
+pub fn atan<A: Arith>(x: &A) -> A {
+    let one = A::exact(1.0);
+    let mut y = x.clone();
+    let mut halvings = 0;
+    while halvings < 3 || y.mag() >= 0.1 {
+        if halvings > 80 {
+            // Unbounded input: atan lies in [−π/2, π/2].
+            let h = A::pi().scale(0.5);
+            return h.neg().hull(&h);
+        }
+        y = y.div(&one.add(&one.add(&y.square()).sqrt()));
+        halvings += 1;
+    }
+    atan_series(&y).scale(2f64.powi(halvings))
+}
+
+/// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the
+/// nearest keeps |r| ≤ π/4 + width), Taylor series of r with the Lagrange remainder
+/// |r|^m/m! (every derivative of sin and cos is bounded by 1), then the quadrant.
+pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
+    let half_pi = A::pi().scale(0.5);
+    let mid = 0.5 * (x.lo() + x.hi());
+    let k = (mid / std::f64::consts::FRAC_PI_2).round();
+    if !k.is_finite() || k.abs() > 1e15 {
+        let unit = A::between(-1.0, 1.0);
+        return (unit.clone(), unit);
+    }
+    let r = x.sub(&half_pi.scale(k));
+    let rho = r.mag();
+    let target = A::precision() / 16.0;
+    // Terms r^j/j! for j = 0 … m − 1; remainder ρ^m/m!.
+    let mut m = 2usize;
+    let mut bound = rho * rho / 2.0;
+    while bound > target {
+        m += 1;
+        bound *= rho / m as f64;
+    }
+    let rem = {
+        let p = A::exact(rho);
+        let mut t = A::exact(1.0);
+        for j in 1..=m {
+            t = t.mul(&p).div(&A::exact(j as f64));
+        }
+        t.hi()
+    };
+    let r2 = r.square();
+    // cos r = Σ (−1)^i r^{2i}/(2i)!, sin r = r Σ (−1)^i r^{2i}/(2i+1)!: Horner in r² from the
+    // highest even (odd) power below m.
+    let horner = |first: usize| {
+        let mut top = first;
+        while top + 2 < m {
+            top += 2;
+        }
+        let mut acc = A::exact(0.0);
+        let mut j = top;
+        loop {
+            // acc = 1/j!·(±1) + r²·acc, with 1/j! = Π 1/i.
+            let mut c = A::exact(1.0);
+            for i in 2..=j {
+                c = c.div(&A::exact(i as f64));
+            }
+            if (j / 2) % 2 == 1 {
+                c = c.neg();
+            }
+            acc = c.add(&r2.mul(&acc));
+            if j < 2 {
+                break;
+            }
+            j -= 2;
+        }
+        acc
+    };
+    let cos_r = horner(0).widen(rem);
+    let sin_r = r.mul(&horner(1)).widen(rem);
+    let q = (k as i64).rem_euclid(4);
+    let (s, c) = match q {
+        0 => (sin_r, cos_r),
+        1 => (cos_r, sin_r.neg()),
+        2 => (sin_r.neg(), cos_r.neg()),
+        _ => (cos_r.neg(), sin_r),
+    };
+    (s, c)
+}
+
+/// tan x = sin x / cos x (the whole line where cos x may vanish).
+pub fn tan<A: Arith>(x: &A) -> A {
+    let (s, c) = sin_cos(x);
+    s.div(&c)
+}
+
+/// π by Machin's formula π = 16 atan(1/5) − 4 atan(1/239), each atan by its series; cached per
+/// precision.
+pub(crate) fn machin_pi<const BITS: u32>() -> Big<BITS> {
+    static CACHE: Mutex<BTreeMap<u32, (Rational, Rational)>> = Mutex::new(BTreeMap::new());
+    if let Some((lo, hi)) = CACHE.lock().expect("pi cache").get(&BITS) {
+        return Big::from_rationals(lo.clone(), hi.clone());
+    }
+    let one = Big::<BITS>::exact(1.0);
+    let a = atan_series(&one.div(&Big::exact(5.0)));
+    let b = atan_series(&one.div(&Big::exact(239.0)));
+    let pi = a.scale(16.0).sub(&b.scale(4.0));
+    let (lo, hi) = (
+        pi.lo_exact().expect("finite").clone(),
+        pi.hi_exact().expect("finite").clone(),
+    );
+    CACHE.lock().expect("pi cache").insert(BITS, (lo, hi));
+    pi
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::certify::Iv;
+
+    #[test]
+    fn machin_pi_agrees_with_the_binary64_enclosure() {
+        let p = Big::<256>::pi();
+        let f = Iv::pi();
+        assert!(p.lo() >= f.lo() && p.hi() <= f.hi(), "{p:?}");
+        assert!(p.width() < 1e-74);
+    }
+
+    #[test]
+    fn atan_contains_known_values() {
+        // atan(1) = π/4, atan(√3) = π/3, atan(2 − √3) = π/12.
+        let pi = Big::<256>::pi();
+        let one = Big::<256>::exact(1.0);
+        let three = Big::<256>::exact(3.0);
+        let cases = [
+            (one.clone(), pi.div(&Big::exact(4.0))),
+            (three.sqrt(), pi.div(&Big::exact(3.0))),
+            (Big::exact(2.0).sub(&three.sqrt()), pi.div(&Big::exact(12.0))),
+        ];
+        for (x, want) in cases {
+            let got = atan(&x);
+            assert!(got.lo() <= want.hi() && want.lo() <= got.hi());
+            assert!(got.width() < 1e-70, "{}", got.width());
+            let f = atan(&Iv::between(x.lo(), x.hi()));
+            assert!(f.lo() <= want.lo() && want.hi() <= f.hi());
+            assert!(f.width() < 1e-14, "{}", f.width());
+        }
+    }
+
+    #[test]
+    fn sin_cos_contain_known_values_and_libm() {
+        let pi = Big::<256>::pi();
+        let (s, c) = sin_cos(&pi.div(&Big::exact(6.0)));
+        assert!(s.lo() <= 0.5 && 0.5 <= s.hi() && s.width() < 1e-70);
+        let c2 = c.square();
+        assert!(c2.lo() <= 0.75 && 0.75 <= c2.hi());
+        for x in [-7.0, -1.3, 0.0, 0.2, 0.785, 1.6, 3.1, 12.5, 1000.0] {
+            let (s, c) = sin_cos(&Iv::exact(x));
+            let (bs, bc) = sin_cos(&Big::<256>::exact(x));
+            assert!(s.lo() <= bs.lo() && bs.hi() <= s.hi(), "{x}");
+            assert!(c.lo() <= bc.lo() && bc.hi() <= c.hi(), "{x}");
+            // The reduction multiplies π's enclosure by x/(π/2).
+            let tol = 1e-14 * x.abs().max(1.0);
+            assert!((s.lo() - x.sin()).abs() < tol && (c.lo() - x.cos()).abs() < tol);
+            assert!(s.width() < tol && c.width() < tol, "{x}");
+        }
+    }
+}
