@@ -14,3 +14,99 @@ pub mod interval;
 
 pub use big::Big;
 pub use interval::{Arith, Iv};
+pub mod areas;
+pub mod vertices;
+pub mod quality;
+
+use crate::coverage::{Partition, Swarm};
+use areas::{Areas, FromRationals};
+use serde::Serialize;
+
+/// Certified enclosures of one partition's numbers (binary64 bounds, each `[lo, hi]`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Enclosures {
+    /// H of eq. (17) for a constant density; `None` otherwise (not certified).
+    #[serde(rename = "H_enclosure")]
+    pub h: Option<[f64; 2]>,
+    /// |W_i| per agent.
+    pub cell_area: Vec<[f64; 2]>,
+    /// |W_c^l| per common region.
+    pub common_area: Vec<[f64; 2]>,
+    /// |O|.
+    pub neutral_area: [f64; 2],
+    /// The exact quality per agent.
+    pub quality: Vec<[f64; 2]>,
+    /// Whether H is certified (false for a non-constant density: its quadrature carries no
+    /// rigorous remainder).
+    pub certified: bool,
+    /// How the parameter enclosures were obtained: `[tight, sign, exact]`
+    /// ([`vertices::ParamCounters`]).
+    pub params: [u64; 3],
+}
+
+fn bounds<A: Arith>(x: &A) -> [f64; 2] {
+    [x.lo(), x.hi()]
+}
+
+/// The exact qualities of `swarm`'s agents (the paper's, eq. 12), enclosed.
+pub fn qualities<A: Arith>(swarm: &Swarm) -> Vec<A> {
+    swarm
+        .agents
+        .iter()
+        .map(|a| quality::paper_quality(&a.state, &a.limits))
+        .collect()
+}
+
+/// Certified enclosures of H, the areas and the qualities of partition `p` of `swarm` (built
+/// by [`Partition::new`]), in binary64 interval arithmetic. The model they enclose is stated in
+/// proofs/enclosures.md §0: the kernel's curves (every `f64` entry read exactly) and the
+/// paper's quality at the given states (eq. 12, the real-number formula).
+///
+/// ```
+/// use ptzcov::certify::enclose;
+/// use ptzcov::coverage::{Agent, AgentLimits, AgentState, CameraMode, Partition, Region, Swarm};
+/// use ptzcov::kernel::Kernel;
+/// let omega = Region::new(vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]).unwrap();
+/// let limits = AgentLimits { z_min: 0.5, z_max: 3.0, h_max: 0.8, delta_min: 0.2, delta_max: 0.7, r: 0.1 };
+/// let state = AgentState { x: 2.0, y: 2.0, z: 1.0, theta: 0.0, h: 0.3, delta: 0.5 };
+/// let swarm = Swarm::new(omega, vec![Agent { state, limits }], CameraMode::Ptz);
+/// let p = Partition::new(&swarm, &Kernel::new());
+/// let e = enclose(&p, &swarm);
+/// let [lo, hi] = e.h.unwrap();
+/// assert!(lo <= p.objective() && p.objective() <= hi && hi - lo < 1e-14);
+/// ```
+pub fn enclose(p: &Partition, swarm: &Swarm) -> Enclosures {
+    enclose_with(p, &qualities::<Iv>(swarm), swarm.density.constant())
+}
+
+/// [`enclose`] with given quality enclosures `q` (one per agent) and density `rho` (`None`: not
+/// constant, H not certified).
+pub fn enclose_with(p: &Partition, q: &[Iv], rho: Option<f64>) -> Enclosures {
+    let counters = vertices::ParamCounters::default();
+    let ends = areas::edge_ends::<Iv>(p, &counters);
+    let a = areas::areas(p, &ends);
+    let h = rho.map(|r| bounds(&areas::objective(p, &a, q, r)));
+    Enclosures {
+        h,
+        cell_area: a.cells.iter().map(bounds).collect(),
+        common_area: a.commons.iter().map(bounds).collect(),
+        neutral_area: bounds(&a.neutral),
+        quality: q.iter().map(bounds).collect(),
+        certified: rho.is_some(),
+        params: counters.get(),
+    }
+}
+
+/// The independent high-precision path: parameters from the kernel's exact root isolation at
+/// `bits` bits, arithmetic in `A` (e.g. [`Big`]`<256>`); the areas and, for a constant
+/// density, H.
+pub fn reference<A: FromRationals>(p: &Partition, swarm: &Swarm, bits: u32) -> (Areas<A>, Option<A>) {
+    let ends = areas::edge_ends_exact::<A>(p, bits);
+    let a = areas::areas(p, &ends);
+    let q = qualities::<A>(swarm);
+    let h = swarm
+        .density
+        .constant()
+        .map(|r| areas::objective(p, &a, &q, r));
+    (a, h)
+}

@@ -326,4 +326,35 @@ impl Param {
     fn is_dyadic_exact(&self) -> bool {
         self.source.is_none()
     }
+
+    /// For certification (src/certify): the curves `(on, other)` whose pair polynomial has this
+    /// parameter as its only distinct root in the key enclosure; `None` for a parameter built
+    /// from an exact value (whose enclosure was rounded outward from it).
+    pub(crate) fn source_curves(&self) -> Option<(Curve, Curve)> {
+        self.source.map(|s| (s.on, s.other))
+    }
+
+    /// For certification: the exact parameter (t on an ellipse, s on a segment) in a rational
+    /// interval of relative width 2^−`bits` (the exact root isolation, refined); `None` for
+    /// t = ∞.
+    pub(crate) fn exact_enclosure(&self, bits: u32) -> Option<(Rational, Rational)> {
+        match &*self.exact_value() {
+            ExactParam::Infinity => None,
+            ExactParam::Finite(r) => {
+                let mut r = r.clone();
+                r.refine_bits(bits);
+                Some((r.lo().clone(), r.hi().clone()))
+            }
+        }
+    }
+
+    /// For certification: a key enclosure rounded outward from [`Param::exact_enclosure`] at
+    /// `bits` bits (the exact path, for what a sign test cannot decide, e.g. a tangency).
+    pub(crate) fn exact_key_enclosure(&self, bits: u32) -> (f64, f64) {
+        match self.exact_enclosure(bits) {
+            None => (2.0, 2.0),
+            Some((lo, hi)) if self.on_ellipse => (key_of_rational(&lo, false), key_of_rational(&hi, true)),
+            Some((lo, hi)) => (rational_to_f64_down(&lo), rational_to_f64_up(&hi)),
+        }
+    }
 }

@@ -1,0 +1,220 @@
+//! Certified enclosures of the arrangement's vertices, as parameters on each curve through
+//! them: the kernel's key enclosure (which isolates one distinct root of the pair polynomial),
+//! tightened to a few ulps by a sign test of the other curve's implicit form in interval
+//! arithmetic, or by the exact path where the sign cannot change (a tangency).
+//! proofs/enclosures.md §3.
+
+use super::interval::{Arith, Iv};
+use crate::kernel::{Curve, Ellipse, Param, Segment};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// How each parameter enclosure was obtained (proofs/enclosures.md §3).
+#[derive(Debug, Default)]
+pub struct ParamCounters {
+    /// The kernel's enclosure was already tight (exact path, or an exact point).
+    pub tight: AtomicU64,
+    /// Tightened by a sign change of the other curve's implicit form.
+    pub sign: AtomicU64,
+    /// The sign test failed (tangency, or too shallow a crossing): the exact root isolation.
+    pub exact: AtomicU64,
+}
+
+impl ParamCounters {
+    /// `(tight, sign, exact)`.
+    pub fn get(&self) -> [u64; 3] {
+        [&self.tight, &self.sign, &self.exact].map(|c| c.load(Ordering::Relaxed))
+    }
+}
+
+/// Enclosures this wide (absolute, in key or s units) or less are used as they are.
+const TIGHT: f64 = 16.0 * f64::EPSILON;
+
+/// The sign of the implicit form of `other` at the point of `on` at key (ellipse) or s
+/// (segment) `x`, an `f64` read exactly; `None` when the interval evaluation cannot tell.
+fn sign_at(on: &Curve, other: &Curve, x: f64) -> Option<bool> {
+    let v = form_at::<Iv>(on, other, x);
+    if v.positive() {
+        Some(true)
+    } else if v.negative() {
+        Some(false)
+    } else {
+        None
+    }
+}
+
+/// The chart of an ellipse key: w with κ = w (|κ| ≤ 1) or κ = ±2 − w … as (w, sign of the cosine
+/// numerator). Both are exact in `f64`: 2 − κ for κ ∈ (1, 2] by Sterbenz's lemma.
+pub(crate) fn chart(key: f64) -> (f64, f64) {
+    if key > 1.0 {
+        (2.0 - key, -1.0)
+    } else if key < -1.0 {
+        (-2.0 - key, -1.0)
+    } else {
+        (key, 1.0)
+    }
+}
+
+/// A positive multiple of the implicit form of `other` at the point of `on` with parameter `x`:
+/// on an ellipse the homogeneous point X = c(1 + w²) + M(±(1 − w²), 2w) over 1 + w² > 0.
+fn form_at<A: Arith>(on: &Curve, other: &Curve, x: f64) -> A {
+    match on {
+        Curve::Ellipse(a) => {
+            let (w, sign) = chart(x);
+            let w = A::exact(w);
+            let w2 = w.square();
+            let one = A::exact(1.0);
+            let den = one.add(&w2);
+            let u = [one.sub(&w2).scale(sign), w.scale(2.0)];
+            let mu = mat_vec(&a.matrix(), &u);
+            match other {
+                Curve::Ellipse(b) => {
+                    let g = sub_points::<A>(a.center(), b.center());
+                    let xh = [0, 1].map(|k| g[k].mul(&den).add(&mu[k]));
+                    implicit_offset(b, &xh, &den)
+                }
+                Curve::Segment(s) => {
+                    let g = sub_points::<A>(a.center(), s.start());
+                    let xh = [0, 1].map(|k| g[k].mul(&den).add(&mu[k]));
+                    cross(&direction(s), &xh)
+                }
+            }
+        }
+        Curve::Segment(s) => {
+            let sx = A::exact(x);
+            let f = direction::<A>(s);
+            match other {
+                Curve::Ellipse(b) => {
+                    let g = sub_points::<A>(s.start(), b.center());
+                    let p = [0, 1].map(|k| g[k].add(&sx.mul(&f[k])));
+                    implicit_offset(b, &p, &A::exact(1.0))
+                }
+                Curve::Segment(t) => {
+                    let g = sub_points::<A>(s.start(), t.start());
+                    let p = [0, 1].map(|k| g[k].add(&sx.mul(&f[k])));
+                    cross(&direction(t), &p)
+                }
+            }
+        }
+    }
+}
+
+/// |N(X)|² − D²·w² for the offset X = (p − c)·w of a point from ellipse `b`'s centre, N = adj M,
+/// D = det M: G_b(p)·w².
+fn implicit_offset<A: Arith>(b: &Ellipse, x: &[A; 2], w: &A) -> A {
+    let m = b.matrix();
+    let n = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
+    let y = mat_vec(&n, x);
+    let d = det::<A>(b).mul(w);
+    y[0].square().add(&y[1].square()).sub(&d.square())
+}
+
+/// det M of an ellipse, enclosed.
+pub(crate) fn det<A: Arith>(e: &Ellipse) -> A {
+    let m = e.matrix();
+    A::exact(m[0][0])
+        .mul(&A::exact(m[1][1]))
+        .sub(&A::exact(m[0][1]).mul(&A::exact(m[1][0])))
+}
+
+/// M·u with M exact.
+pub(crate) fn mat_vec<A: Arith>(m: &[[f64; 2]; 2], u: &[A; 2]) -> [A; 2] {
+    [0, 1].map(|k| {
+        A::exact(m[k][0])
+            .mul(&u[0])
+            .add(&A::exact(m[k][1]).mul(&u[1]))
+    })
+}
+
+/// a × b.
+pub(crate) fn cross<A: Arith>(a: &[A; 2], b: &[A; 2]) -> A {
+    a[0].mul(&b[1]).sub(&a[1].mul(&b[0]))
+}
+
+/// p − q of two exact points, enclosed.
+pub(crate) fn sub_points<A: Arith>(p: [f64; 2], q: [f64; 2]) -> [A; 2] {
+    [0, 1].map(|k| A::exact(p[k]).sub(&A::exact(q[k])))
+}
+
+/// Q − P of a segment, enclosed.
+pub(crate) fn direction<A: Arith>(s: &Segment) -> [A; 2] {
+    sub_points(s.end(), s.start())
+}
+
+/// A certified enclosure `[a, b]` of parameter `p` (a key on an ellipse, s on a segment) of the
+/// curve `on`, a few ulps wide, near `guess` when the guess is good.
+///
+/// The kernel's enclosure `[lo, hi]` holds exactly one distinct common point of the curves
+/// `(on, other)` of `p`'s pair polynomial. If the implicit form of `other` has strictly
+/// opposite certified signs at a and b, lo ≤ a < b ≤ hi, a common point lies in [a, b] (the
+/// form is continuous along `on`), so it is that one.
+pub fn tighten(p: &Param, guess: f64, counters: &ParamCounters) -> (f64, f64) {
+    let (lo, hi) = p.enclosure();
+    if hi - lo <= TIGHT {
+        counters.tight.fetch_add(1, Ordering::Relaxed);
+        return (lo, hi);
+    }
+    let Some((on, other)) = p.source_curves() else {
+        // Built from an exact value: rounded outward from a 2⁻⁶⁰-relative isolation.
+        counters.tight.fetch_add(1, Ordering::Relaxed);
+        return (lo, hi);
+    };
+    let g = if guess.is_finite() {
+        guess.clamp(lo, hi)
+    } else {
+        p.key()
+    };
+    let mut step = 2.0 * f64::EPSILON;
+    for _ in 0..8 {
+        let (a, b) = ((g - step).max(lo), (g + step).min(hi));
+        if let (Some(sa), Some(sb)) = (sign_at(&on, &other, a), sign_at(&on, &other, b))
+            && sa != sb
+        {
+            counters.sign.fetch_add(1, Ordering::Relaxed);
+            return (a, b);
+        }
+        if a == lo && b == hi {
+            break;
+        }
+        step *= 16.0;
+    }
+    counters.exact.fetch_add(1, Ordering::Relaxed);
+    let (a, b) = p.exact_key_enclosure(60);
+    (a.max(lo), b.min(hi))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::kernel::Kernel;
+
+    #[test]
+    fn crossing_circles_are_tightened_by_a_sign_change() {
+        let k = Kernel::new();
+        let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
+        let b = Ellipse::from_axes([1.0, 0.0], 1.0, 1.0, 0.0).unwrap();
+        let x = k.intersect_ellipses(&a, &b);
+        let c = ParamCounters::default();
+        for pt in &x.points {
+            let (lo, hi) = tighten(&pt.on_first, pt.on_first.key(), &c);
+            // φ = ±π/3: κ = tan(±π/6) = ±1/√3.
+            let want = pt.on_first.key().signum() / 3f64.sqrt();
+            assert!(lo <= want + 1e-16 && want - 1e-16 <= hi, "{lo} {hi}");
+            assert!(hi - lo <= 8.0 * f64::EPSILON);
+        }
+        assert_eq!(c.get()[1], 2);
+    }
+
+    #[test]
+    fn a_tangency_goes_to_the_exact_path() {
+        let k = Kernel::new();
+        let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
+        let b = Ellipse::from_axes([3.0, 0.0], 2.0, 2.0, 0.0).unwrap();
+        let x = k.intersect_ellipses(&a, &b);
+        let c = ParamCounters::default();
+        for pt in &x.points {
+            let (lo, hi) = tighten(&pt.on_first, pt.on_first.key(), &c);
+            assert!(lo <= 0.0 && 0.0 <= hi && hi - lo <= 1e-15, "{lo} {hi}");
+        }
+        assert_eq!(c.get()[1], 0);
+    }
+}
