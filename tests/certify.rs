@@ -29,7 +29,12 @@ fn check(s: &Swarm) -> (Enclosures, f64) {
     let e = enclose(&p, s);
     let (a, h) = reference::<R>(&p, s, 300);
     let h = h.expect("uniform density");
-    assert!(h.width() <= 1e-60 * h.hi().abs().max(1e-300), "reference width {}", h.width());
+    // The areas' reference is 2⁻³⁰⁰-sharp; H's also carries near-ties of quality, whose
+    // labels were decided in f64 (proofs/enclosures.md §5).
+    for x in a.cells.iter().chain(&a.commons) {
+        assert!(x.width() <= 1e-60, "reference width {}", x.width());
+    }
+    assert!(h.width() <= 1e-15 * h.hi().abs(), "reference width {}", h.width());
     let hb = e.h.expect("certified");
     inside(hb, &h, "H");
     holds(hb, p.objective(), "H");
@@ -56,4 +61,103 @@ fn enclosures_contain_the_reference_on_random_swarms() {
     }
     eprintln!("worst relative width of H: {worst:e}");
     assert!(worst <= 1e-12, "relative width of H {worst}");
+}
+
+use ptzcov::certify::{Iv, enclose_with, reference_with};
+use ptzcov::coverage::{Region, Uniform};
+use ptzcov::kernel::Ellipse;
+
+/// The enclosures of the partition of Ω = [−3, 5] × [−3, 3] by `ellipses` with exact qualities
+/// `q` contain the 256-bit reference and the f64 values.
+fn check_ellipses(name: &str, ellipses: &[Option<Ellipse>], q: &[f64]) -> Partition {
+    let omega = Region::new(vec![[-3.0, -3.0], [5.0, -3.0], [5.0, 3.0], [-3.0, 3.0]]).unwrap();
+    let p = Partition::build(&omega, ellipses, q.to_vec(), &Uniform, &Kernel::new());
+    let qi: Vec<Iv> = q.iter().map(|&f| Iv::exact(f)).collect();
+    let qr: Vec<R> = q.iter().map(|&f| R::exact(f)).collect();
+    let e = enclose_with(&p, &qi, Some(1.0));
+    let (a, h) = reference_with::<R>(&p, &qr, Some(1.0), 300);
+    let hb = e.h.unwrap();
+    inside(hb, &h.unwrap(), &format!("{name}: H"));
+    holds(hb, p.objective(), &format!("{name}: H"));
+    for (i, b) in e.cell_area.iter().enumerate() {
+        inside(*b, &a.cells[i], &format!("{name}: |W_{i}|"));
+        holds(*b, p.cell_area[i], &format!("{name}: |W_{i}|"));
+    }
+    for (k, b) in e.common_area.iter().enumerate() {
+        inside(*b, &a.commons[k], &format!("{name}: common {k}"));
+        holds(*b, p.common_area[k], &format!("{name}: common {k}"));
+    }
+    inside(e.neutral_area, &a.neutral, &format!("{name}: |O|"));
+    // |Ω| = 48 exactly: the regions' enclosures must add up to an interval containing it.
+    let total = e
+        .cell_area
+        .iter()
+        .chain(&e.common_area)
+        .fold(e.neutral_area, |s, b| [s[0] + b[0], s[1] + b[1]]);
+    assert!(total[0] - 1e-12 <= 48.0 && 48.0 <= total[1] + 1e-12, "{name}: {total:?}");
+    assert!(hb[1] - hb[0] <= 1e-13 * hb[1].abs().max(1.0), "{name}: width {hb:?}");
+    p
+}
+
+fn circle(c: [f64; 2], r: f64) -> Option<Ellipse> {
+    Some(Ellipse::from_axes(c, r, r, 0.0).unwrap())
+}
+
+#[test]
+fn enclosures_contain_the_reference_on_degenerate_configurations() {
+    let tilted = |c, a, b, t| Some(Ellipse::from_axes(c, a, b, t).unwrap());
+    // Externally tangent circles, and one tangent to ∂Ω from inside.
+    check_ellipses(
+        "tangent",
+        &[circle([0.0, 0.0], 1.0), circle([2.0, 0.0], 1.0), circle([0.0, -2.0], 1.0)],
+        &[0.5, 0.7, 0.6],
+    );
+    // Internally tangent: the small circle inside the big one touches it at (2, 0).
+    check_ellipses(
+        "internally tangent",
+        &[circle([0.0, 0.0], 2.0), circle([1.0, 0.0], 1.0)],
+        &[0.3, 0.8],
+    );
+    // Nested without contact: the better small one is a hole in the big one's cell; the worse
+    // small one has an empty cell.
+    let p = check_ellipses(
+        "nested and empty",
+        &[circle([0.0, 0.0], 2.5), circle([0.5, 0.3], 0.5), circle([-0.7, -0.2], 0.4)],
+        &[0.4, 0.9, 0.1],
+    );
+    assert_eq!(p.cell_area[2], 0.0);
+    // Twins: one footprint, two agents, tied (a common region), and a third crossing them.
+    let t = tilted([1.0, 0.5], 1.5, 0.7, 0.3);
+    let p = check_ellipses("twins", &[t, t, circle([1.5, 1.0], 0.9)], &[0.6, 0.6, 0.5]);
+    assert_eq!(p.common.len(), 1);
+    // Ties between distinct footprints, one crossing ∂Ω.
+    let p = check_ellipses(
+        "ties",
+        &[circle([0.0, 0.0], 1.2), circle([1.0, 0.2], 1.1), tilted([4.5, 2.5], 1.0, 0.6, 1.0)],
+        &[0.55, 0.55, 0.2],
+    );
+    assert!(!p.common.is_empty());
+    // A split cell: a long thin ellipse cut in two by a better circle across its middle.
+    check_ellipses(
+        "split",
+        &[tilted([1.0, 0.0], 2.5, 0.4, 0.1), circle([1.0, 0.1], 0.8)],
+        &[0.3, 0.9],
+    );
+    // An empty region and a full-Ω cover by an ellipse containing Ω.
+    check_ellipses("empty region", &[None, circle([1.0, 0.0], 1.0)], &[0.9, 0.4]);
+    check_ellipses("cover", &[circle([1.0, 0.0], 10.0), circle([1.0, 0.0], 1.0)], &[0.4, 0.5]);
+}
+
+#[test]
+fn near_tangent_and_near_tie_swarms_are_enclosed() {
+    for (seed, gap) in [(1, 0.0), (2, 1e-9), (3, -1e-12), (4, 1e-15), (5, -3e-16)] {
+        check(&common::near_tangent_swarm(seed, gap, 4));
+    }
+    // Near-ties of quality: states differing in the last bit.
+    let mut s = common::random_swarm(7, 6);
+    let first = s.agents[0].state;
+    for a in s.agents.iter_mut().skip(1).take(3) {
+        (a.state.z, a.state.h, a.state.delta) = (first.z.next_up(), first.h, first.delta);
+    }
+    check(&s);
 }

@@ -214,8 +214,13 @@ impl<const B: u32> FromRationals for super::Big<B> {
 }
 
 /// The areas of every region from enclosures of the sub-arcs' end points: ½∮(x − o) × dx about
-/// each label's reference point o ([`Partition::reference`]), as the partition computes them.
-pub fn areas<A: Arith>(p: &Partition, ends: &[EdgeEnds<A>]) -> Areas<A> {
+/// the point o = `about(label)` of each label (any o gives the area of a closed boundary; the
+/// partition's own [`Partition::reference`] keeps the terms small).
+pub fn areas<A: Arith>(
+    p: &Partition,
+    ends: &[EdgeEnds<A>],
+    about: &dyn Fn(Label) -> [f64; 2],
+) -> Areas<A> {
     let arr = &p.arrangement;
     let zero = A::exact(0.0);
     let mut cells = vec![zero.clone(); p.quality.len()];
@@ -226,7 +231,6 @@ pub fn areas<A: Arith>(p: &Partition, ends: &[EdgeEnds<A>]) -> Areas<A> {
             continue;
         }
         let ed = &arr.edges[e];
-        let about = |label: Label| p.reference(label);
         let [vl, vr] = match (&arr.curves[ed.curve].curve, &ends[e]) {
             (Curve::Ellipse(el), EdgeEnds::Arc { phi, u }) => {
                 let du = [u[1][0].sub(&u[0][0]), u[1][1].sub(&u[0][1])];

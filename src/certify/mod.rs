@@ -84,7 +84,7 @@ pub fn enclose(p: &Partition, swarm: &Swarm) -> Enclosures {
 pub fn enclose_with(p: &Partition, q: &[Iv], rho: Option<f64>) -> Enclosures {
     let counters = vertices::ParamCounters::default();
     let ends = areas::edge_ends::<Iv>(p, &counters);
-    let a = areas::areas(p, &ends);
+    let a = areas::areas(p, &ends, &|l| p.reference(l));
     let h = rho.map(|r| bounds(&areas::objective(p, &a, q, r)));
     Enclosures {
         h,
@@ -98,15 +98,26 @@ pub fn enclose_with(p: &Partition, q: &[Iv], rho: Option<f64>) -> Enclosures {
 }
 
 /// The independent high-precision path: parameters from the kernel's exact root isolation at
-/// `bits` bits, arithmetic in `A` (e.g. [`Big`]`<256>`); the areas and, for a constant
-/// density, H.
-pub fn reference<A: FromRationals>(p: &Partition, swarm: &Swarm, bits: u32) -> (Areas<A>, Option<A>) {
+/// `bits` bits, areas about the local origin, arithmetic in `A` (e.g. [`Big`]`<256>`), the paper's qualities of `swarm`; the
+/// areas and, for a constant density, H.
+pub fn reference<A: FromRationals>(
+    p: &Partition,
+    swarm: &Swarm,
+    bits: u32,
+) -> (Areas<A>, Option<A>) {
+    reference_with(p, &qualities::<A>(swarm), swarm.density.constant(), bits)
+}
+
+/// [`reference`] with given quality enclosures `q` and density `rho` (`None`: not constant).
+pub fn reference_with<A: FromRationals>(
+    p: &Partition,
+    q: &[A],
+    rho: Option<f64>,
+    bits: u32,
+) -> (Areas<A>, Option<A>) {
     let ends = areas::edge_ends_exact::<A>(p, bits);
-    let a = areas::areas(p, &ends);
-    let q = qualities::<A>(swarm);
-    let h = swarm
-        .density
-        .constant()
-        .map(|r| areas::objective(p, &a, &q, r));
+    // About the local origin for every label: other terms than the binary64 path's.
+    let a = areas::areas(p, &ends, &|_| [0.0, 0.0]);
+    let h = rho.map(|r| areas::objective(p, &a, q, r));
     (a, h)
 }
