@@ -19,7 +19,10 @@ fn inside(b: [f64; 2], x: &R, what: &str) {
 }
 
 fn holds(b: [f64; 2], x: f64, what: &str) {
-    assert!(b[0] <= x && x <= b[1], "{what}: {b:?} does not contain the f64 value {x}");
+    assert!(
+        b[0] <= x && x <= b[1],
+        "{what}: {b:?} does not contain the f64 value {x}"
+    );
 }
 
 /// Every enclosure of `s` contains the 256-bit reference (itself ≤ 1e-60 wide) and the f64
@@ -34,7 +37,11 @@ fn check(s: &Swarm) -> (Enclosures, f64) {
     for x in a.cells.iter().chain(&a.commons) {
         assert!(x.width() <= 1e-60, "reference width {}", x.width());
     }
-    assert!(h.width() <= 1e-15 * h.hi().abs(), "reference width {}", h.width());
+    assert!(
+        h.width() <= 1e-15 * h.hi().abs(),
+        "reference width {}",
+        h.width()
+    );
     let hb = e.h.expect("certified");
     inside(hb, &h, "H");
     holds(hb, p.objective(), "H");
@@ -74,7 +81,7 @@ fn check_ellipses(name: &str, ellipses: &[Option<Ellipse>], q: &[f64]) -> Partit
     let p = Partition::build(&omega, ellipses, q.to_vec(), &Uniform, &Kernel::new());
     let qi: Vec<Iv> = q.iter().map(|&f| Iv::exact(f)).collect();
     let qr: Vec<R> = q.iter().map(|&f| R::exact(f)).collect();
-    let e = enclose_with(&p, &qi, Some(1.0));
+    let e = enclose_with(&p, &qi, Some(1.0), None);
     let (a, h) = reference_with::<R>(&p, &qr, Some(1.0), 300);
     let hb = e.h.unwrap();
     inside(hb, &h.unwrap(), &format!("{name}: H"));
@@ -94,8 +101,14 @@ fn check_ellipses(name: &str, ellipses: &[Option<Ellipse>], q: &[f64]) -> Partit
         .iter()
         .chain(&e.common_area)
         .fold(e.neutral_area, |s, b| [s[0] + b[0], s[1] + b[1]]);
-    assert!(total[0] - 1e-12 <= 48.0 && 48.0 <= total[1] + 1e-12, "{name}: {total:?}");
-    assert!(hb[1] - hb[0] <= 1e-13 * hb[1].abs().max(1.0), "{name}: width {hb:?}");
+    assert!(
+        total[0] - 1e-12 <= 48.0 && 48.0 <= total[1] + 1e-12,
+        "{name}: {total:?}"
+    );
+    assert!(
+        hb[1] - hb[0] <= 1e-13 * hb[1].abs().max(1.0),
+        "{name}: width {hb:?}"
+    );
     p
 }
 
@@ -109,7 +122,11 @@ fn enclosures_contain_the_reference_on_degenerate_configurations() {
     // Externally tangent circles, and one tangent to ∂Ω from inside.
     check_ellipses(
         "tangent",
-        &[circle([0.0, 0.0], 1.0), circle([2.0, 0.0], 1.0), circle([0.0, -2.0], 1.0)],
+        &[
+            circle([0.0, 0.0], 1.0),
+            circle([2.0, 0.0], 1.0),
+            circle([0.0, -2.0], 1.0),
+        ],
         &[0.5, 0.7, 0.6],
     );
     // Internally tangent: the small circle inside the big one touches it at (2, 0).
@@ -122,7 +139,11 @@ fn enclosures_contain_the_reference_on_degenerate_configurations() {
     // small one has an empty cell.
     let p = check_ellipses(
         "nested and empty",
-        &[circle([0.0, 0.0], 2.5), circle([0.5, 0.3], 0.5), circle([-0.7, -0.2], 0.4)],
+        &[
+            circle([0.0, 0.0], 2.5),
+            circle([0.5, 0.3], 0.5),
+            circle([-0.7, -0.2], 0.4),
+        ],
         &[0.4, 0.9, 0.1],
     );
     assert_eq!(p.cell_area[2], 0.0);
@@ -133,7 +154,11 @@ fn enclosures_contain_the_reference_on_degenerate_configurations() {
     // Ties between distinct footprints, one crossing ∂Ω.
     let p = check_ellipses(
         "ties",
-        &[circle([0.0, 0.0], 1.2), circle([1.0, 0.2], 1.1), tilted([4.5, 2.5], 1.0, 0.6, 1.0)],
+        &[
+            circle([0.0, 0.0], 1.2),
+            circle([1.0, 0.2], 1.1),
+            tilted([4.5, 2.5], 1.0, 0.6, 1.0),
+        ],
         &[0.55, 0.55, 0.2],
     );
     assert!(!p.common.is_empty());
@@ -144,8 +169,16 @@ fn enclosures_contain_the_reference_on_degenerate_configurations() {
         &[0.3, 0.9],
     );
     // An empty region and a full-Ω cover by an ellipse containing Ω.
-    check_ellipses("empty region", &[None, circle([1.0, 0.0], 1.0)], &[0.9, 0.4]);
-    check_ellipses("cover", &[circle([1.0, 0.0], 10.0), circle([1.0, 0.0], 1.0)], &[0.4, 0.5]);
+    check_ellipses(
+        "empty region",
+        &[None, circle([1.0, 0.0], 1.0)],
+        &[0.9, 0.4],
+    );
+    check_ellipses(
+        "cover",
+        &[circle([1.0, 0.0], 10.0), circle([1.0, 0.0], 1.0)],
+        &[0.4, 0.5],
+    );
 }
 
 #[test]
@@ -160,4 +193,90 @@ fn near_tangent_and_near_tie_swarms_are_enclosed() {
         (a.state.z, a.state.h, a.state.delta) = (first.z.next_up(), first.h, first.delta);
     }
     check(&s);
+}
+
+/// Whether the interval `b` meets [x − tol, x + tol].
+fn near(b: [f64; 2], x: f64, tol: f64) -> bool {
+    b[0] - tol <= x && x <= b[1] + tol
+}
+
+#[test]
+fn gradient_enclosures_contain_the_f64_gradient() {
+    for seed in 0..8 {
+        let s = common::random_swarm(100 + seed, 3 + seed as usize % 6);
+        let p = Partition::new(&s, &Kernel::new());
+        let e = enclose(&p, &s);
+        let g = ptzcov::coverage::gradient(&p, &s);
+        for (i, gi) in g.iter().enumerate() {
+            let Some(b) = &e.gradient[i] else { continue };
+            for k in 0..6 {
+                // The f64 gradient carries its own rounding (and the f64 ellipse's): a few
+                // ulps of the terms it sums.
+                let tol = 1e-13 * (1.0 + gi.right[k].abs());
+                assert!(
+                    near(b.right[k], gi.right[k], tol),
+                    "{seed} {i} {k}: {:?} {}",
+                    b.right[k],
+                    gi.right[k]
+                );
+                assert!(
+                    near(b.left[k], gi.left[k], tol),
+                    "{seed} {i} {k}: {:?} {}",
+                    b.left[k],
+                    gi.left[k]
+                );
+                assert!(b.right[k][1] - b.right[k][0] <= 1e-11 * (1.0 + gi.right[k].abs()));
+            }
+        }
+    }
+}
+
+/// The mean-value property along a shrinking perturbation: with H's certified enclosures at X
+/// and X + ε·e_k, the difference quotient's enclosure meets the trapezoid of the gradient
+/// enclosures at both ends up to O(ε²) (H is C³ between contact events; a step that changes
+/// the arrangement's combinatorics is skipped). A wrong gradient leaves a gap that does not
+/// shrink: at ε = 10⁻⁵ the bound 10³ε² is 10⁻⁷.
+#[test]
+fn difference_quotients_shrink_onto_the_gradient_enclosure() {
+    let mut checked = 0;
+    for seed in 0..4 {
+        let s = common::random_swarm(200 + seed, 4);
+        let p0 = Partition::new(&s, &Kernel::new());
+        let e0 = enclose(&p0, &s);
+        let h0 = e0.h.unwrap();
+        for i in 0..s.agents.len() {
+            for k in 0..6 {
+                let Some(g0) = &e0.gradient[i] else { continue };
+                let mut gaps = Vec::new();
+                for eps in [1e-3, 1e-4, 1e-5] {
+                    let mut t = s.clone();
+                    let mut x = t.agents[i].state.to_array();
+                    x[k] += eps;
+                    let eps = x[k] - s.agents[i].state.to_array()[k]; // the step taken exactly
+                    t.agents[i].state = ptzcov::coverage::AgentState::from_array(x);
+                    let p1 = Partition::new(&t, &Kernel::new());
+                    if p1.arrangement.vertices.len() != p0.arrangement.vertices.len() {
+                        break;
+                    }
+                    let e1 = enclose(&p1, &t);
+                    let Some(g1) = &e1.gradient[i] else { break };
+                    let h1 = e1.h.unwrap();
+                    let dq = [(h1[0] - h0[1]) / eps, (h1[1] - h0[0]) / eps];
+                    let (a, b) = (g0.right[k], g1.left[k]);
+                    let trap = [0.5 * (a[0] + b[0]), 0.5 * (a[1] + b[1])];
+                    let gap = (dq[0] - trap[1]).max(trap[0] - dq[1]).max(0.0);
+                    gaps.push((eps, gap, trap));
+                }
+                for &(eps, gap, trap) in &gaps {
+                    let scale = 1.0 + trap[1].abs();
+                    assert!(
+                        gap <= 1e3 * scale * eps * eps,
+                        "agent {i} state {k}: ε = {eps:e}, gap {gap:e}, {gaps:?}"
+                    );
+                    checked += 1;
+                }
+            }
+        }
+    }
+    assert!(checked > 100, "{checked}");
 }

@@ -3,8 +3,8 @@
 //! comparisons the binary64 enclosures leave undecided and is the tests' ≥ 200-bit reference
 //! (proofs/enclosures.md §1).
 
-use super::interval::Arith;
 use super::elementary;
+use super::interval::Arith;
 use rug::ops::DivRounding;
 use rug::{Integer, Rational};
 use std::cmp::Ordering;
@@ -247,8 +247,15 @@ mod tests {
             let s = Big::<256>::exact(v).sqrt();
             let (l, h) = s.both().unwrap();
             let x = Rational::from_f64(v).unwrap();
-            assert!(Rational::from(l * l) <= x && x <= Rational::from(h * h), "{v}");
-            assert!(s.width() <= 1e-70 * v.sqrt().max(1e-200), "{v}: {}", s.width());
+            assert!(
+                Rational::from(l * l) <= x && x <= Rational::from(h * h),
+                "{v}"
+            );
+            assert!(
+                s.width() <= 1e-70 * v.sqrt().max(1e-200),
+                "{v}: {}",
+                s.width()
+            );
         }
     }
 }

@@ -184,7 +184,10 @@ mod tests {
         let cases = [
             (one.clone(), pi.div(&Big::exact(4.0))),
             (three.sqrt(), pi.div(&Big::exact(3.0))),
-            (Big::exact(2.0).sub(&three.sqrt()), pi.div(&Big::exact(12.0))),
+            (
+                Big::exact(2.0).sub(&three.sqrt()),
+                pi.div(&Big::exact(12.0)),
+            ),
         ];
         for (x, want) in cases {
             let got = atan(&x);

@@ -45,8 +45,7 @@ pub trait Arith: Clone + Debug + Send + Sync {
     fn square(&self) -> Self {
         let m = self.mul(self);
         if self.lo() <= 0.0 && self.hi() >= 0.0 {
-            m.hull(&Self::exact(0.0))
-                .intersect_nonneg()
+            m.hull(&Self::exact(0.0)).intersect_nonneg()
         } else {
             m
         }

@@ -10,13 +10,14 @@
 
 pub mod big;
 pub mod elementary;
+pub mod gradient;
 pub mod interval;
 
 pub use big::Big;
 pub use interval::{Arith, Iv};
 pub mod areas;
-pub mod vertices;
 pub mod quality;
+pub mod vertices;
 
 use crate::coverage::{Partition, Swarm};
 use areas::{Areas, FromRationals};
@@ -39,9 +40,22 @@ pub struct Enclosures {
     /// Whether H is certified (false for a non-constant density: its quadrature carries no
     /// rigorous remainder).
     pub certified: bool,
+    /// Per agent, the right and left derivatives of H in `[x, y, z, θ, h, δ]` order, each
+    /// `[lo, hi]`; `None` where not certified (a non-constant density, identical footprints, a
+    /// region appearing at r = minor semi-axis).
+    pub gradient: Vec<Option<GradientBounds>>,
     /// How the parameter enclosures were obtained: `[tight, sign, exact]`
     /// ([`vertices::ParamCounters`]).
     pub params: [u64; 3],
+}
+
+/// One agent's derivative enclosures.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GradientBounds {
+    /// Right derivatives, `[x, y, z, θ, h, δ]`.
+    pub right: [[f64; 2]; 6],
+    /// Left derivatives.
+    pub left: [[f64; 2]; 6],
 }
 
 fn bounds<A: Arith>(x: &A) -> [f64; 2] {
@@ -76,16 +90,38 @@ pub fn qualities<A: Arith>(swarm: &Swarm) -> Vec<A> {
 /// assert!(lo <= p.objective() && p.objective() <= hi && hi - lo < 1e-14);
 /// ```
 pub fn enclose(p: &Partition, swarm: &Swarm) -> Enclosures {
-    enclose_with(p, &qualities::<Iv>(swarm), swarm.density.constant())
+    enclose_with(
+        p,
+        &qualities::<Iv>(swarm),
+        swarm.density.constant(),
+        Some(swarm),
+    )
 }
 
 /// [`enclose`] with given quality enclosures `q` (one per agent) and density `rho` (`None`: not
-/// constant, H not certified).
-pub fn enclose_with(p: &Partition, q: &[Iv], rho: Option<f64>) -> Enclosures {
+/// constant, H not certified); the gradient only with a `swarm` (its states' Jacobians).
+pub fn enclose_with(
+    p: &Partition,
+    q: &[Iv],
+    rho: Option<f64>,
+    swarm: Option<&Swarm>,
+) -> Enclosures {
     let counters = vertices::ParamCounters::default();
     let ends = areas::edge_ends::<Iv>(p, &counters);
     let a = areas::areas(p, &ends, &|l| p.reference(l));
     let h = rho.map(|r| bounds(&areas::objective(p, &a, q, r)));
+    let gradient = match (rho, swarm) {
+        (Some(r), Some(s)) => gradient::gradients(p, s, &ends, &a, q, r)
+            .into_iter()
+            .map(|g| {
+                g.map(|g| GradientBounds {
+                    right: g.right.each_ref().map(bounds),
+                    left: g.left.each_ref().map(bounds),
+                })
+            })
+            .collect(),
+        _ => vec![None; q.len()],
+    };
     Enclosures {
         h,
         cell_area: a.cells.iter().map(bounds).collect(),
@@ -93,6 +129,7 @@ pub fn enclose_with(p: &Partition, q: &[Iv], rho: Option<f64>) -> Enclosures {
         neutral_area: bounds(&a.neutral),
         quality: q.iter().map(bounds).collect(),
         certified: rho.is_some(),
+        gradient,
         params: counters.get(),
     }
 }

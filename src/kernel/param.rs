@@ -353,7 +353,9 @@ impl Param {
     pub(crate) fn exact_key_enclosure(&self, bits: u32) -> (f64, f64) {
         match self.exact_enclosure(bits) {
             None => (2.0, 2.0),
-            Some((lo, hi)) if self.on_ellipse => (key_of_rational(&lo, false), key_of_rational(&hi, true)),
+            Some((lo, hi)) if self.on_ellipse => {
+                (key_of_rational(&lo, false), key_of_rational(&hi, true))
+            }
             Some((lo, hi)) => (rational_to_f64_down(&lo), rational_to_f64_up(&hi)),
         }
     }

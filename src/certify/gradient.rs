@@ -1,0 +1,244 @@
+//! Enclosures of ∂H/∂X_i (right and left derivatives) for a constant density: the closed-form
+//! flux of [`crate::coverage::gradient`] on every sub-arc, evaluated in interval arithmetic on
+//! the enclosed end points, with the boundary Jacobians of eqs. (23)–(27) enclosed at the given
+//! state (rigorous tan, sin, cos) and the qualities' derivatives enclosed
+//! (proofs/enclosures.md §6).
+
+use super::areas::{Areas, EdgeEnds};
+use super::elementary::{sin_cos, tan};
+use super::interval::Arith;
+use crate::arrangement::Placement;
+use crate::coverage::gradient::AppearingSegment;
+use crate::coverage::{AgentLimits, AgentState, Partition, Swarm};
+use crate::kernel::Curve;
+
+/// One agent's one-sided derivatives, in the order `[x, y, z, θ, h, δ]`.
+#[derive(Debug, Clone)]
+pub struct GradientEnclosure<A> {
+    /// Right derivatives.
+    pub right: [A; 6],
+    /// Left derivatives.
+    pub left: [A; 6],
+}
+
+/// ∂q(φ)/∂X_k = offset_k + matrix_k·u(φ) of [`crate::coverage::BoundaryVelocity::of`], the
+/// real-number formulas at the exact state.
+struct Velocity<A> {
+    offset: [[A; 2]; 6],
+    matrix: [[[A; 2]; 2]; 6],
+}
+
+fn velocity<A: Arith>(s: &AgentState, r: f64) -> Velocity<A> {
+    let (h, d) = (A::exact(s.h), A::exact(s.delta));
+    let one = A::exact(1.0);
+    let tp = tan(&h.add(&d));
+    let tm = tan(&h.sub(&d));
+    let (sp, sm) = (one.add(&tp.square()), one.add(&tm.square()));
+    let half_diff = tp.sub(&tm).scale(0.5);
+    let half_sum = tp.add(&tm).scale(0.5);
+    let dsec = sp.sub(&sm).scale(0.5);
+    let ssec = sp.add(&sm).scale(0.5);
+    let (sin, cos) = sin_cos(&A::exact(s.theta));
+    let w = [cos.clone(), sin.clone()];
+    let wp = [sin.neg(), cos];
+    let z = A::exact(s.z);
+    let tan_d = tan(&d);
+    let root = one.add(&half_sum.square()).sqrt();
+    let a = z.mul(&half_diff);
+    let b = z.mul(&tan_d).mul(&root);
+    let zero = A::exact(0.0);
+    let da = [
+        zero.clone(),
+        zero.clone(),
+        half_diff.clone(),
+        zero.clone(),
+        z.mul(&dsec),
+        z.mul(&ssec),
+    ];
+    let dm = [
+        zero.clone(),
+        zero.clone(),
+        half_sum.clone(),
+        zero.clone(),
+        z.mul(&ssec),
+        z.mul(&dsec),
+    ];
+    let db = [
+        zero.clone(),
+        zero.clone(),
+        tan_d.mul(&root),
+        zero.clone(),
+        z.mul(&tan_d).mul(&half_sum).mul(&ssec).div(&root),
+        z.mul(
+            &one.add(&tan_d.square())
+                .mul(&root)
+                .add(&tan_d.mul(&half_sum).mul(&dsec).div(&root)),
+        ),
+    ];
+    let (ga, gb) = (a.sub(&A::exact(r)), b.sub(&A::exact(r)));
+    let mut offset: [[A; 2]; 6] = std::array::from_fn(|k| [w[0].mul(&dm[k]), w[1].mul(&dm[k])]);
+    let mut matrix: [[[A; 2]; 2]; 6] = std::array::from_fn(|k| {
+        [
+            [w[0].mul(&da[k]), wp[0].mul(&db[k])],
+            [w[1].mul(&da[k]), wp[1].mul(&db[k])],
+        ]
+    });
+    offset[0] = [one.clone(), zero.clone()];
+    offset[1] = [zero.clone(), one];
+    let off = z.mul(&half_sum);
+    offset[3] = [wp[0].mul(&off), wp[1].mul(&off)];
+    matrix[3] = [
+        [wp[0].mul(&ga), w[0].mul(&gb).neg()],
+        [wp[1].mul(&ga), w[1].mul(&gb).neg()],
+    ];
+    Velocity { offset, matrix }
+}
+
+/// dp/dx of eq. (13), 4t(t² − 1)/w, enclosed (0 when x_max = x_min).
+fn dp<A: Arith>(x: f64, x_min: f64, x_max: f64) -> A {
+    if x_max == x_min {
+        return A::exact(0.0);
+    }
+    let w = A::exact(x_max).sub(&A::exact(x_min));
+    let t = A::exact(x).sub(&A::exact(x_min)).div(&w);
+    t.scale(4.0).mul(&t.square().sub(&A::exact(1.0))).div(&w)
+}
+
+/// (∂f/∂z, ∂f/∂h, ∂f/∂δ) of the paper's quality, enclosed.
+fn quality_gradient<A: Arith>(s: &AgentState, l: &AgentLimits) -> [A; 3] {
+    let third = |v: A| v.div(&A::exact(3.0));
+    [
+        third(dp(s.z, l.z_min, l.z_max)),
+        third(dp(s.h, 0.0, l.h_max)),
+        third(dp(s.delta, l.delta_min, l.delta_max)),
+    ]
+}
+
+/// max(x, 0).
+fn pos<A: Arith>(x: &A) -> A {
+    if x.lo() >= 0.0 {
+        x.clone()
+    } else if x.hi() <= 0.0 {
+        A::exact(0.0)
+    } else {
+        A::between(0.0, x.hi())
+    }
+}
+
+/// min(x, 0).
+fn neg_part<A: Arith>(x: &A) -> A {
+    pos(&x.neg()).neg()
+}
+
+/// max(x, y).
+fn max<A: Arith>(x: &A, y: &A) -> A {
+    if x.lo() >= y.hi() {
+        x.clone()
+    } else if y.lo() >= x.hi() {
+        y.clone()
+    } else {
+        x.hull(y)
+    }
+}
+
+/// The enclosures of the gradient of every agent of `swarm` (constant density `rho`) from its
+/// partition's end-point enclosures `ends`, area enclosures `areas` and quality enclosures `q`. `None` for an agent
+/// whose derivative needs more than closed forms: identical footprints (the flux is split
+/// where it changes sign) and a region appearing at r = minor
+/// semi-axis (an integral along a segment).
+pub fn gradients<A: Arith>(
+    p: &Partition,
+    swarm: &Swarm,
+    ends: &[EdgeEnds<A>],
+    areas: &Areas<A>,
+    q: &[A],
+    rho: f64,
+) -> Vec<Option<GradientEnclosure<A>>> {
+    let arr = &p.arrangement;
+    let zero = A::exact(0.0);
+    let rho = A::exact(rho);
+    (0..swarm.agents.len())
+        .map(|i| {
+            let agent = &swarm.agents[i];
+            let mut right: [A; 6] = std::array::from_fn(|_| zero.clone());
+            let mut left = right.clone();
+            let Some(c) = p.curve_of_agent[i] else {
+                return AppearingSegment::of(swarm, i)
+                    .is_none()
+                    .then_some(GradientEnclosure { right, left });
+            };
+            let Curve::Ellipse(e) = arr.curves[c].curve else {
+                unreachable!("agents own ellipses")
+            };
+            if arr.curves[c].owners.len() > 1 {
+                return None;
+            }
+            let vel = velocity::<A>(&agent.state, agent.limits.r);
+            let m = e.matrix();
+            // Flux::of in crate::coverage::gradient: w_k = o_kᵀ·JMR, K_k = A_kᵀ·JMR.
+            let jmr = [[m[1][1], -m[1][0]], [-m[0][1], m[0][0]]].map(|r| r.map(A::exact));
+            let fw: [[A; 2]; 6] = std::array::from_fn(|k| {
+                let o = &vel.offset[k];
+                [0, 1].map(|j| o[0].mul(&jmr[0][j]).add(&o[1].mul(&jmr[1][j])))
+            });
+            let fk: [[[A; 2]; 2]; 6] = std::array::from_fn(|k| {
+                let a = &vel.matrix[k];
+                [0, 1]
+                    .map(|r| [0, 1].map(|j| a[0][r].mul(&jmr[0][j]).add(&a[1][r].mul(&jmr[1][j]))))
+            });
+            for &ed in &arr.curves[c].edges {
+                if arr.edges[ed].placement != Placement::Inside {
+                    continue;
+                }
+                let m_out = arr
+                    .inside(ed)
+                    .iter()
+                    .flat_map(|&k| arr.curves[k].owners.iter())
+                    .fold(zero.clone(), |m, &j| max(&m, &q[j]));
+                let gain = pos(&q[i].sub(&m_out));
+                if gain.hi() <= 0.0 {
+                    continue;
+                }
+                let EdgeEnds::Arc { phi, u } = &ends[ed] else {
+                    unreachable!("an ellipse's sub-arc")
+                };
+                let ([c1, s1], [c2, s2]) = (&u[0], &u[1]);
+                let int_c = s2.sub(s1);
+                let int_s = c1.sub(c2);
+                let d = phi[1].sub(&phi[0]);
+                let d2 = s2.mul(c2).sub(&s1.mul(c1)).scale(2.0);
+                let int_cc = d.scale(0.5).add(&d2.scale(0.25));
+                let int_ss = d.scale(0.5).sub(&d2.scale(0.25));
+                let int_cs = s2.square().sub(&s1.square()).scale(0.5);
+                let g = gain.mul(&rho);
+                for k in 0..6 {
+                    let (w, kk) = (&fw[k], &fk[k]);
+                    let flux = w[0]
+                        .mul(&int_c)
+                        .add(&w[1].mul(&int_s))
+                        .add(&kk[0][0].mul(&int_cc))
+                        .add(&kk[0][1].add(&kk[1][0]).mul(&int_cs))
+                        .add(&kk[1][1].mul(&int_ss));
+                    let v = g.mul(&flux);
+                    right[k] = right[k].add(&v);
+                    left[k] = left[k].add(&v);
+                }
+            }
+            let df = quality_gradient::<A>(&agent.state, &agent.limits);
+            let mass = |a: &A| a.mul(&rho);
+            let cell = mass(&areas.cells[i]);
+            let tied = p
+                .common
+                .iter()
+                .enumerate()
+                .filter(|(_, c)| c.agents.contains(&i))
+                .fold(zero.clone(), |s, (k, _)| s.add(&mass(&areas.commons[k])));
+            for (k, g) in [(2usize, &df[0]), (4, &df[1]), (5, &df[2])] {
+                let base = g.mul(&cell);
+                right[k] = right[k].add(&base).add(&pos(g).mul(&tied));
+                left[k] = left[k].add(&base).add(&neg_part(g).mul(&tied));
+            }
+            Some(GradientEnclosure { right, left })
+        })
+        .collect()
+}
