@@ -280,3 +280,74 @@ fn difference_quotients_shrink_onto_the_gradient_enclosure() {
     }
     assert!(checked > 100, "{checked}");
 }
+
+fn eval_certify(path: &str) -> serde_json::Value {
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_ptzcov"))
+        .args(["eval", path, "--json", "--certify"])
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).unwrap()
+}
+
+fn pair(v: &serde_json::Value) -> [f64; 2] {
+    [v[0].as_f64().unwrap(), v[1].as_f64().unwrap()]
+}
+
+#[test]
+fn eval_certify_reports_enclosures_of_both_case_studies() {
+    for path in ["data/case_study_I.json", "data/case_study_II.json"] {
+        let v = eval_certify(path);
+        assert_eq!(v["certified"], true);
+        let h = pair(&v["H_enclosure"]);
+        holds(h, v["H"].as_f64().unwrap(), path);
+        assert!(h[1] - h[0] <= 1e-12 * h[1], "{path}: {h:?}");
+        holds(
+            pair(&v["neutral_area_enclosure"]),
+            v["neutral_area"].as_f64().unwrap(),
+            path,
+        );
+        for a in v["agents"].as_array().unwrap() {
+            holds(
+                pair(&a["cell_area_enclosure"]),
+                a["cell_area"].as_f64().unwrap(),
+                path,
+            );
+            holds(
+                pair(&a["quality_enclosure"]),
+                a["quality"].as_f64().unwrap(),
+                path,
+            );
+            for k in ptzcov::coverage::STATE_NAMES {
+                let g = pair(&a["gradient_enclosure"][k]);
+                let f = a["gradient"][k].as_f64().unwrap();
+                assert!(near(g, f, 1e-12 * (1.0 + f.abs())), "{path} {k}: {g:?} {f}");
+            }
+        }
+    }
+    // Without --certify the report has no enclosures.
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_ptzcov"))
+        .args(["eval", "data/case_study_I.json", "--json"])
+        .output()
+        .unwrap();
+    assert!(!String::from_utf8_lossy(&out.stdout).contains("enclosure"));
+}
+
+#[test]
+fn a_gaussian_density_is_reported_not_certified() {
+    let v = eval_certify("tests/regressions/cases/density_weight_1e-20.json");
+    assert_eq!(v["certified"], false);
+    assert!(v.get("H_enclosure").is_none());
+    assert!(v["agents"][0].get("gradient_enclosure").is_none());
+    // The areas are geometry: still enclosed.
+    let a = &v["agents"][0];
+    holds(
+        pair(&a["cell_area_enclosure"]),
+        a["cell_area"].as_f64().unwrap(),
+        "cell",
+    );
+}

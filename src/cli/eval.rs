@@ -3,6 +3,7 @@
 
 use super::Failure;
 use super::arrangement::ArrangementSize;
+use crate::certify;
 use crate::coverage::local::local_views;
 use crate::coverage::{Loop, Partition, STATE_NAMES, Swarm, gradient, neighbors};
 use crate::kernel::{Counters, Kernel};
@@ -30,6 +31,13 @@ pub struct EvalArgs {
     /// exactly, Ω, the guaranteed regions and the ground positions.
     #[arg(long, value_name = "FILE")]
     pub svg: Option<PathBuf>,
+    /// Add certified enclosures `[lo, hi]` to the JSON: `H_enclosure`, per agent
+    /// `quality_enclosure`, `cell_area_enclosure` and `gradient_enclosure` (the right
+    /// derivative; `gradient_left_enclosure` too where H has a kink), per common region
+    /// `area_enclosure`, and `neutral_area_enclosure` (proofs/enclosures.md). For a density that
+    /// is not constant, H and the gradient are not enclosed and `certified` is false.
+    #[arg(long, requires = "json")]
+    pub certify: bool,
 }
 
 /// The JSON report of `eval`.
@@ -50,6 +58,18 @@ pub struct EvalReport {
     pub common_regions: Vec<CommonReport>,
     /// The arrangement of the guaranteed ellipses and ∂Ω behind the partition.
     pub arrangement: ArrangementCounts,
+    /// With `--certify`: whether H and the gradient are enclosed (φ constant).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub certified: Option<bool>,
+    /// With `--certify`: an interval containing the exact H.
+    #[serde(rename = "H_enclosure", skip_serializing_if = "Option::is_none")]
+    pub h_enclosure: Option<[f64; 2]>,
+    /// With `--certify`: an interval containing the exact |O|.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub neutral_area_enclosure: Option<[f64; 2]>,
+    /// With `--certify`: how the vertex parameters were enclosed, `[tight, sign, exact]`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub enclosure_paths: Option<[u64; 3]>,
 }
 
 /// One agent's model values, cell, gradient and neighbours.
@@ -86,6 +106,32 @@ pub struct AgentReport {
     pub neighbors: Vec<usize>,
     /// The agent's own computation of its cell, share and gradient.
     pub local: LocalReport,
+    /// With `--certify`: an interval containing the exact f_i.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub quality_enclosure: Option<[f64; 2]>,
+    /// With `--certify`: an interval containing the exact |W_i|.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cell_area_enclosure: Option<[f64; 2]>,
+    /// With `--certify`, where certified: intervals containing the right derivatives.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gradient_enclosure: Option<StateBounds>,
+    /// With `--certify`, where H has a kink: intervals containing the left derivatives.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub gradient_left_enclosure: Option<StateBounds>,
+}
+
+/// An interval per state, written as `{"x": [lo, hi], …, "delta": [lo, hi]}`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StateBounds(pub [[f64; 2]; 6]);
+
+impl Serialize for StateBounds {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(6))?;
+        for (name, v) in STATE_NAMES.iter().zip(&self.0) {
+            map.serialize_entry(name, v)?;
+        }
+        map.end()
+    }
 }
 
 /// A vector over one agent's six states, e.g. a derivative of H, written as
@@ -132,6 +178,9 @@ pub struct CommonReport {
     /// ∫_{W_c^l} φ; given unless φ ≡ 1.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub mass: Option<f64>,
+    /// With `--certify`: an interval containing the exact |W_c^l|.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub area_enclosure: Option<[f64; 2]>,
 }
 
 /// The arrangement's size and the kernel's work building the partition.
@@ -181,6 +230,10 @@ impl EvalReport {
                         neighbors_needed: local.neighbors.len(),
                         share: local.share,
                     },
+                    quality_enclosure: None,
+                    cell_area_enclosure: None,
+                    gradient_enclosure: None,
+                    gradient_left_enclosure: None,
                 }
             })
             .collect();
@@ -193,6 +246,7 @@ impl EvalReport {
                 quality: c.quality,
                 area: p.common_area[k],
                 mass: mass(&p.common_mass, k),
+                area_enclosure: None,
             })
             .collect();
         // A sum over nothing is −0.0; adding 0.0 makes it print as 0.
@@ -207,7 +261,33 @@ impl EvalReport {
                 size: ArrangementSize::of(&p.arrangement),
                 counters: p.counters,
             },
+            certified: None,
+            h_enclosure: None,
+            neutral_area_enclosure: None,
+            enclosure_paths: None,
         }
+    }
+
+    /// The report with the certified enclosures of `p` ([`certify::enclose`]) added.
+    pub fn with_enclosures(mut self, swarm: &Swarm, p: &Partition) -> Self {
+        let e = certify::enclose(p, swarm);
+        self.certified = Some(e.certified);
+        self.h_enclosure = e.h;
+        self.neutral_area_enclosure = Some(e.neutral_area);
+        self.enclosure_paths = Some(e.params);
+        for (i, a) in self.agents.iter_mut().enumerate() {
+            a.quality_enclosure = Some(e.quality[i]);
+            a.cell_area_enclosure = Some(e.cell_area[i]);
+            if let Some(g) = &e.gradient[i] {
+                a.gradient_enclosure = Some(StateBounds(g.right));
+                a.gradient_left_enclosure =
+                    a.gradient_right.is_some().then_some(StateBounds(g.left));
+            }
+        }
+        for (c, b) in self.common_regions.iter_mut().zip(&e.common_area) {
+            c.area_enclosure = Some(*b);
+        }
+        self
     }
 }
 
@@ -221,13 +301,18 @@ fn partition_of(swarm: &Swarm) -> (Kernel, Partition, Vec<Loop>) {
 
 /// The JSON report of `eval` for a validated scenario, refused if a number in it is not finite.
 pub fn report_json(scenario: &Scenario) -> Result<String, Failure> {
+    report_json_with(scenario, false)
+}
+
+/// [`report_json`], with the certified enclosures when `certify`.
+pub fn report_json_with(scenario: &Scenario, certify: bool) -> Result<String, Failure> {
     let (kernel, partition, loops) = partition_of(&scenario.swarm);
-    super::finite_json(&EvalReport::new(
-        &scenario.swarm,
-        &partition,
-        &loops,
-        &kernel,
-    ))
+    let report = EvalReport::new(&scenario.swarm, &partition, &loops, &kernel);
+    let report = match certify {
+        true => report.with_enclosures(&scenario.swarm, &partition),
+        false => report,
+    };
+    super::finite_json(&report)
 }
 
 /// Runs `eval`: validates the scenario, computes the partition once, writes the drawing
@@ -239,6 +324,10 @@ pub fn run(args: &EvalArgs) -> Result<(), Failure> {
     let (kernel, partition, loops) = partition_of(swarm);
     let json = if args.json {
         let report = EvalReport::new(swarm, &partition, &loops, &kernel);
+        let report = match args.certify {
+            true => report.with_enclosures(swarm, &partition),
+            false => report,
+        };
         Some(super::finite_json(&report)?)
     } else {
         None
