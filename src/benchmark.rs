@@ -4,6 +4,7 @@
 
 use crate::arrangement::Arrangement;
 use crate::arrangement::candidates::overlapping_pairs;
+use crate::certify;
 use crate::coverage::baseline::polygon_partition;
 use crate::coverage::{Partition, Swarm, gradient};
 use crate::kernel::{Ellipse, Kernel, Predicate};
@@ -19,6 +20,18 @@ pub struct Timing {
     pub n: usize,
     /// Median wall time of one run (s).
     pub seconds: f64,
+}
+
+/// The certified step against the plain one on one workload, timed in the same run.
+#[derive(Debug, Clone, Serialize)]
+pub struct CertifiedTiming {
+    /// Number of agents.
+    pub n: usize,
+    /// Median time of the certified step: the plain step plus the enclosures of H, the areas
+    /// and the gradient ([`certified_step`]) (s).
+    pub seconds: f64,
+    /// Median time of the plain step ([`step`]) (s).
+    pub plain_seconds: f64,
 }
 
 /// The polygon method against the exact one on one scenario, timed in the same run.
@@ -49,6 +62,8 @@ pub struct Report {
     pub polygon_baseline: Vec<Baseline>,
     /// Fraction of random ellipse pairs that needed the exact path.
     pub exact_fallback_fraction: f64,
+    /// The certified step against the plain one: the case studies, then n = 100 and 1000.
+    pub certified_step: Vec<CertifiedTiming>,
 }
 
 /// The median of `reps` timings of `f` (at least one run, and at least `min_seconds` in all).
@@ -72,6 +87,39 @@ pub fn step(swarm: &Swarm) -> f64 {
     let p = Partition::new(swarm, &Kernel::new());
     black_box(gradient(&p, swarm));
     p.objective()
+}
+
+/// One certified control step: [`step`], then the enclosures of H, the areas and the gradient
+/// ([`certify::enclose`]); returns H's enclosure (`[0, 0]` if not certified).
+pub fn certified_step(swarm: &Swarm) -> [f64; 2] {
+    let p = Partition::new(swarm, &Kernel::new());
+    black_box(gradient(&p, swarm));
+    certify::enclose(&p, swarm).h.unwrap_or([0.0; 2])
+}
+
+/// The certified step against the plain one on the case studies and random swarms of 100 and
+/// 1000 agents.
+pub fn certified_steps(case_studies: &[(String, Swarm)]) -> Vec<CertifiedTiming> {
+    let swarms: Vec<Swarm> = case_studies
+        .iter()
+        .map(|(_, s)| s.clone())
+        .chain([100usize, 1000].map(|n| random_swarm(n, 1)))
+        .collect();
+    swarms
+        .iter()
+        .map(|s| {
+            let reps = if s.agents.len() >= 1000 { 5 } else { 15 };
+            CertifiedTiming {
+                n: s.agents.len(),
+                plain_seconds: median_seconds(reps, 0.3, || {
+                    black_box(step(s));
+                }),
+                seconds: median_seconds(reps, 0.3, || {
+                    black_box(certified_step(s));
+                }),
+            }
+        })
+        .collect()
 }
 
 /// Random ellipse pairs as the arrangement meets them: the pairs of the benchmark generator's
@@ -158,5 +206,6 @@ pub fn quick(case_studies: &[(String, Swarm)]) -> Report {
         step: step_timings,
         polygon_baseline,
         exact_fallback_fraction,
+        certified_step: certified_steps(case_studies),
     }
 }

@@ -351,3 +351,90 @@ fn a_gaussian_density_is_reported_not_certified() {
         "cell",
     );
 }
+
+/// Relative widths of H's enclosure on `count` random swarms of 100 agents (both generators:
+/// the benchmark's square and the paper's region), sorted.
+fn widths(count: u64) -> Vec<f64> {
+    let mut w: Vec<f64> = (0..count)
+        .flat_map(|seed| {
+            [
+                ptzcov::workload::random_swarm(100, seed),
+                common::random_swarm(seed, 100),
+            ]
+        })
+        .map(|s| {
+            let p = Partition::new(&s, &Kernel::new());
+            let h = enclose(&p, &s).h.unwrap();
+            (h[1] - h[0]) / h[1]
+        })
+        .collect();
+    w.sort_by(f64::total_cmp);
+    w
+}
+
+#[test]
+fn h_enclosures_of_100_agent_swarms_are_within_1e_12_relative() {
+    let w = widths(1);
+    assert!(w.iter().all(|&x| x <= 1e-12), "{w:?}");
+}
+
+/// The width distribution the README reports:
+/// `cargo test --release --test certify width_distribution -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn width_distribution() {
+    let w = widths(50);
+    let q = |f: f64| w[((w.len() - 1) as f64 * f) as usize];
+    eprintln!(
+        "{} swarms of 100 agents: relative width of H min {:.2e}, median {:.2e}, 90 % {:.2e}, max {:.2e}",
+        w.len(),
+        q(0.0),
+        q(0.5),
+        q(0.9),
+        q(1.0)
+    );
+    assert!(q(1.0) <= 1e-12);
+}
+
+mod steps {
+    use super::common;
+    use ptzcov::certify::compare::{StepClass, classify_step};
+
+    #[test]
+    fn a_one_ulp_change_of_zoom_is_decided_by_refinement() {
+        let old = common::random_swarm(11, 5);
+        let mut new = old.clone();
+        new.agents[2].state.delta = new.agents[2].state.delta.next_up();
+        let c = classify_step(&old, &new);
+        assert!(c.bits >= 128, "{c:?}");
+        let back = classify_step(&new, &old);
+        let opposite = match c.class {
+            StepClass::ProvenAscent => StepClass::ProvenDecrease,
+            StepClass::ProvenDecrease => StepClass::ProvenAscent,
+            other => panic!("undecided: {other:?} {c:?}"),
+        };
+        assert_eq!(back.class, opposite);
+    }
+
+    #[test]
+    fn equal_h_at_different_states_stays_undecided_at_the_limit() {
+        // One disc well inside Ω moved by one ulp: the exact H is unchanged.
+        let mut old = common::random_swarm(3, 1);
+        old.agents[0].state = ptzcov::coverage::AgentState {
+            x: 1.2,
+            y: 1.1,
+            z: 0.5,
+            theta: 0.0,
+            h: 0.0,
+            delta: 0.3,
+        };
+        let mut new = old.clone();
+        new.agents[0].state.x = 1.2f64.next_up();
+        let c = classify_step(&old, &new);
+        assert_eq!((c.class, c.bits), (StepClass::Undecided, 512), "{c:?}");
+        assert_eq!(
+            classify_step(&old, &old).class,
+            StepClass::ProvenNonDecrease
+        );
+    }
+}

@@ -276,23 +276,15 @@ pub fn areas<A: Arith>(
 pub fn label_qualities<A: Arith>(p: &Partition, q: &[A]) -> (Vec<A>, Vec<A>) {
     let mut order: Vec<usize> = (0..p.quality.len()).collect();
     order.sort_by(|&a, &b| p.quality[a].total_cmp(&p.quality[b]));
-    // prefix[j]: the largest upper bound among the j + 1 lowest f.
-    let mut prefix: Vec<f64> = Vec::with_capacity(order.len());
+    // prefix[j] contains the largest exact quality among the j + 1 lowest f.
+    let mut prefix: Vec<A> = Vec::with_capacity(order.len());
     for &k in &order {
-        let h = q[k].hi();
-        prefix.push(prefix.last().map_or(h, |&m: &f64| m.max(h)));
+        let m = prefix.last().map_or_else(|| q[k].clone(), |m| m.max(&q[k]));
+        prefix.push(m);
     }
-    let upper = |f: f64| {
-        let j = order.partition_point(|&k| p.quality[k] <= f);
-        prefix[j - 1]
-    };
     let between = |lo: &A, f: f64| {
-        let hi = upper(f);
-        if hi <= lo.hi() {
-            lo.clone()
-        } else {
-            lo.hull(&A::between(hi, hi))
-        }
+        let j = order.partition_point(|&k| p.quality[k] <= f);
+        lo.hull(&lo.max(&prefix[j - 1]))
     };
     let cells = (0..p.quality.len())
         .map(|i| between(&q[i], p.quality[i]))

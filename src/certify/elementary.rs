@@ -44,16 +44,23 @@ fn atan_series<A: Arith>(y: &A) -> A {
     y.mul(&acc).widen(r)
 }
 
-/// atan x for any real interval x: three halvings y ↦ y/(1 + √(1 + y²)) (atan y = 2 atan of
-/// the result) bring |x| ≤ 1 below tan(π/32) < 0.1, |x| ≤ 2⁶⁴ below 0.5 after a few more.
+/// atan x for any real interval x.
+///
+/// At binary64 precision, for |x| ≤ 1: atan x = atan c + atan((x − c)/(1 + xc)) with c = j/8
+/// the nearest table point (|x − c| ≤ 1/16, so the argument is below 0.063 and the series
+/// short), atan c from a table computed once at 128 bits; a few ulps wide. Otherwise: halvings
+/// y ↦ y/(1 + √(1 + y²)) (atan y = 2 atan of the result) until |y| < 0.1, then the series.
 ///
 /// ```
 /// use ptzcov::certify::{Arith, Iv, elementary::atan};
 /// let quarter = atan(&Iv::exact(1.0)).scale(4.0);
 /// assert!(quarter.lo() <= std::f64::consts::PI && std::f64::consts::PI <= quarter.hi() + 1e-15);
-/// assert!(quarter.width() < 1e-14);
+/// assert!(quarter.width() < 4e-15);
 /// ```
 pub fn atan<A: Arith>(x: &A) -> A {
+    if A::precision() >= 1e-17 && x.mag() <= 1.0 {
+        return atan_table(x);
+    }
     let one = A::exact(1.0);
     let mut y = x.clone();
     let mut halvings = 0;
@@ -67,6 +74,35 @@ pub fn atan<A: Arith>(x: &A) -> A {
         halvings += 1;
     }
     atan_series(&y).scale(2f64.powi(halvings))
+}
+
+/// [atan(j/8)] for j = 0 … 8 as binary64 bounds, from 128-bit enclosures.
+fn table() -> &'static [(f64, f64); 9] {
+    static TABLE: std::sync::OnceLock<[(f64, f64); 9]> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        std::array::from_fn(|j| {
+            let c = atan(&Big::<128>::exact(j as f64 / 8.0));
+            (c.lo(), c.hi())
+        })
+    })
+}
+
+fn atan_table<A: Arith>(x: &A) -> A {
+    let mid = 0.5 * (x.lo() + x.hi());
+    let j = (mid.abs() * 8.0).round().min(8.0);
+    let c = mid.signum() * j / 8.0;
+    let (lo, hi) = table()[j as usize];
+    let base = if c < 0.0 {
+        A::between(-hi, -lo)
+    } else {
+        A::between(lo, hi)
+    };
+    if j == 0.0 {
+        return atan_series(x);
+    }
+    let cc = A::exact(c);
+    let t = x.sub(&cc).div(&A::exact(1.0).add(&x.mul(&cc)));
+    base.add(&atan_series(&t))
 }
 
 /// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the

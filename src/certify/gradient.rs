@@ -130,17 +130,6 @@ fn neg_part<A: Arith>(x: &A) -> A {
     pos(&x.neg()).neg()
 }
 
-/// max(x, y).
-fn max<A: Arith>(x: &A, y: &A) -> A {
-    if x.lo() >= y.hi() {
-        x.clone()
-    } else if y.lo() >= x.hi() {
-        y.clone()
-    } else {
-        x.hull(y)
-    }
-}
-
 /// The enclosures of the gradient of every agent of `swarm` (constant density `rho`) from its
 /// partition's end-point enclosures `ends`, area enclosures `areas` and quality enclosures `q`. `None` for an agent
 /// whose derivative needs more than closed forms: identical footprints (the flux is split
@@ -194,7 +183,7 @@ pub fn gradients<A: Arith>(
                     .inside(ed)
                     .iter()
                     .flat_map(|&k| arr.curves[k].owners.iter())
-                    .fold(zero.clone(), |m, &j| max(&m, &q[j]));
+                    .fold(zero.clone(), |m, &j| m.max(&q[j]));
                 let gain = pos(&q[i].sub(&m_out));
                 if gain.hi() <= 0.0 {
                     continue;

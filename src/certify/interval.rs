@@ -74,6 +74,17 @@ pub trait Arith: Clone + Debug + Send + Sync {
     fn negative(&self) -> bool {
         self.hi() < 0.0
     }
+    /// max(self, o): the larger bound pairs, as an interval containing max(x, y) for all
+    /// members x, y (one operand when it dominates, else the hull).
+    fn max(&self, o: &Self) -> Self {
+        if self.lo() >= o.hi() {
+            self.clone()
+        } else if o.lo() >= self.hi() {
+            o.clone()
+        } else {
+            self.hull(o)
+        }
+    }
     /// The width hi − lo, rounded up.
     fn width(&self) -> f64 {
         (self.hi() - self.lo()).next_up()

@@ -9,6 +9,7 @@
 //! ([`Big`]) to refine undecided comparisons and as the tests' independent reference.
 
 pub mod big;
+pub mod compare;
 pub mod elementary;
 pub mod gradient;
 pub mod interval;

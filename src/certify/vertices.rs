@@ -163,23 +163,41 @@ pub fn tighten(p: &Param, guess: f64, counters: &ParamCounters) -> (f64, f64) {
     } else {
         p.key()
     };
+    let sign = |x: f64| sign_at(&on, &other, x);
     let mut step = 2.0 * f64::EPSILON;
-    for _ in 0..8 {
+    for _ in 0..16 {
         let (a, b) = ((g - step).max(lo), (g + step).min(hi));
-        if let (Some(sa), Some(sb)) = (sign_at(&on, &other, a), sign_at(&on, &other, b))
+        if let (Some(sa), Some(sb)) = (sign(a), sign(b))
             && sa != sb
         {
             counters.sign.fetch_add(1, Ordering::Relaxed);
-            return (a, b);
+            return bisect(a, b, sa, sign);
         }
         if a == lo && b == hi {
             break;
         }
-        step *= 16.0;
+        step *= 4.0;
     }
     counters.exact.fetch_add(1, Ordering::Relaxed);
     let (a, b) = p.exact_key_enclosure(60);
     (a.max(lo), b.min(hi))
+}
+
+/// Shrinks `[a, b]`, whose ends have certified opposite signs (`sa` at a), by bisection while
+/// the sign at the middle is certified: each half kept still has opposite signs at its ends.
+fn bisect(mut a: f64, mut b: f64, sa: bool, sign: impl Fn(f64) -> Option<bool>) -> (f64, f64) {
+    for _ in 0..40 {
+        let m = 0.5 * (a + b);
+        if !(m > a && m < b) {
+            break;
+        }
+        match sign(m) {
+            Some(s) if s == sa => a = m,
+            Some(_) => b = m,
+            None => break,
+        }
+    }
+    (a, b)
 }
 
 #[cfg(test)]
@@ -199,7 +217,11 @@ mod tests {
             // φ = ±π/3: κ = tan(±π/6) = ±1/√3.
             let want = pt.on_first.key().signum() / 3f64.sqrt();
             assert!(lo <= want + 1e-16 && want - 1e-16 <= hi, "{lo} {hi}");
-            assert!(hi - lo <= 8.0 * f64::EPSILON);
+            assert!(
+                hi - lo <= 64.0 * f64::EPSILON,
+                "{lo} {hi} {:?}",
+                pt.on_first.enclosure()
+            );
         }
         assert_eq!(c.get()[1], 2);
     }

@@ -51,6 +51,22 @@ fn table(r: &Report) -> String {
             b.rel_error
         );
     }
+    let _ = writeln!(
+        t,
+        "{:<22} {:>8} {:>12} {:>12} {:>10}",
+        "certified step", "n", "seconds", "plain (s)", "ratio"
+    );
+    for c in &r.certified_step {
+        let _ = writeln!(
+            t,
+            "{:<22} {:>8} {:>12.6} {:>12.6} {:>10.2}",
+            "",
+            c.n,
+            c.seconds,
+            c.plain_seconds,
+            c.seconds / c.plain_seconds
+        );
+    }
     t
 }
 
