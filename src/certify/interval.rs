@@ -92,8 +92,10 @@ pub trait Arith: Clone + Debug + Send + Sync {
 }
 
 /// A binary64 interval `[lo, hi]` with outward rounding: each bound is computed in round to
-/// nearest, then moved one ulp outward (proofs/enclosures.md §1; the same argument as the
-/// kernel's filter, proofs/intersection.md, "Outward rounding").
+/// nearest, then moved one ulp outward on the side where the exact error term (TwoSum, or an
+/// FMA for products, quotients and square roots) says the exact value lies, and not at all when
+/// that term is 0; where an error term could underflow, one ulp outward on both sides
+/// (proofs/enclosures.md §1, and proofs/intersection.md, "Outward rounding").
 ///
 /// ```
 /// use ptzcov::certify::{Arith, Iv};
@@ -119,6 +121,55 @@ fn down(x: f64) -> f64 {
 
 fn up(x: f64) -> f64 {
     x.next_up()
+}
+
+/// Below this magnitude an error term computed by an FMA may itself underflow; the bounds are
+/// then moved outward unconditionally.
+const TINY: f64 = 1e-290;
+
+/// The rounded value `r` of an exact result whose error `exact − r` has the sign of `err`
+/// (an exactly computed error term), as the bounds `[lo, hi]`: r itself on the side the error
+/// does not go. `err` must be exact in sign (proofs/enclosures.md §1).
+fn directed(r: f64, err: f64) -> (f64, f64) {
+    if err.is_nan() {
+        (down(r), up(r))
+    } else if err > 0.0 {
+        (r, up(r))
+    } else if err < 0.0 {
+        (down(r), r)
+    } else {
+        (r, r)
+    }
+}
+
+/// Lower and upper bounds of a + b: Knuth's TwoSum gives the exact error of the rounded sum.
+fn sum_bounds(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    if !s.is_finite() {
+        return (down(s), up(s));
+    }
+    let bb = s - a;
+    directed(s, (a - (s - bb)) + (b - bb))
+}
+
+/// Bounds of a·b: a·b − p is exactly `fma(a, b, −p)` unless the product is tiny.
+fn product_bounds(a: f64, b: f64) -> (f64, f64) {
+    let p = a * b;
+    if !p.is_finite() || (p.abs() < TINY && p != 0.0) || (p == 0.0 && a != 0.0 && b != 0.0) {
+        return (down(p), up(p));
+    }
+    directed(p, a.mul_add(b, -p))
+}
+
+/// Bounds of a/b (b ≠ 0): a − q·b is exactly `fma(−q, b, a)`, and a/b − q has its sign times
+/// the sign of b.
+fn quotient_bounds(a: f64, b: f64) -> (f64, f64) {
+    let q = a / b;
+    if !q.is_finite() || q.abs() < TINY || a.abs() < TINY {
+        return (down(q), up(q));
+    }
+    let r = (-q).mul_add(b, a);
+    directed(q, if b > 0.0 { r } else { -r })
 }
 
 impl Iv {
@@ -147,57 +198,70 @@ impl Arith for Iv {
         self.hi
     }
     fn add(&self, o: &Self) -> Self {
-        Iv::of(down(self.lo + o.lo), up(self.hi + o.hi))
+        Iv::of(sum_bounds(self.lo, o.lo).0, sum_bounds(self.hi, o.hi).1)
     }
     fn sub(&self, o: &Self) -> Self {
-        Iv::of(down(self.lo - o.hi), up(self.hi - o.lo))
+        Iv::of(sum_bounds(self.lo, -o.hi).0, sum_bounds(self.hi, -o.lo).1)
     }
     fn mul(&self, o: &Self) -> Self {
-        // The exact product's extremes are among the four end-point products; each is rounded
-        // both ways. An exact zero factor gives an exact zero (no 0·∞ here: bounds are finite
-        // or the product is taken as unbounded).
+        // The exact product's extremes are among the four end-point products, each bounded
+        // both ways; 0·∞ (an unbounded factor) gives the whole line.
         let p = [
-            self.lo * o.lo,
-            self.lo * o.hi,
-            self.hi * o.lo,
-            self.hi * o.hi,
+            (self.lo, o.lo),
+            (self.lo, o.hi),
+            (self.hi, o.lo),
+            (self.hi, o.hi),
         ];
-        if p.iter().any(|x| x.is_nan()) {
-            return ENTIRE;
+        if self.lo == self.hi && o.lo == o.hi {
+            let (lo, hi) = product_bounds(self.lo, o.lo);
+            return Iv::of(lo, hi);
         }
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for x in p {
-            lo = lo.min(x);
-            hi = hi.max(x);
+        for (a, b) in p {
+            if (a * b).is_nan() {
+                return ENTIRE;
+            }
+            let (l, h) = product_bounds(a, b);
+            lo = lo.min(l);
+            hi = hi.max(h);
         }
-        Iv::of(down(lo), up(hi))
+        Iv::of(lo, hi)
     }
     fn div(&self, o: &Self) -> Self {
         if o.lo <= 0.0 && o.hi >= 0.0 {
             return ENTIRE;
         }
         let q = [
-            self.lo / o.lo,
-            self.lo / o.hi,
-            self.hi / o.lo,
-            self.hi / o.hi,
+            (self.lo, o.lo),
+            (self.lo, o.hi),
+            (self.hi, o.lo),
+            (self.hi, o.hi),
         ];
-        if q.iter().any(|x| x.is_nan()) {
-            return ENTIRE;
-        }
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-        for x in q {
-            lo = lo.min(x);
-            hi = hi.max(x);
+        for (a, b) in q {
+            if (a / b).is_nan() {
+                return ENTIRE;
+            }
+            let (l, h) = quotient_bounds(a, b);
+            lo = lo.min(l);
+            hi = hi.max(h);
         }
-        Iv::of(down(lo), up(hi))
+        Iv::of(lo, hi)
     }
     fn sqrt(&self) -> Self {
         if self.hi < 0.0 {
             return ENTIRE;
         }
-        // IEEE 754 square root is correctly rounded.
-        Iv::of(down(self.lo.max(0.0).sqrt()).max(0.0), up(self.hi.sqrt()))
+        // IEEE 754 square root is correctly rounded; x − r² = fma(−r, r, x) exactly.
+        let root = |x: f64| {
+            let r = x.sqrt();
+            if !r.is_finite() || x < TINY {
+                (down(r).max(0.0), up(r))
+            } else {
+                directed(r, (-r).mul_add(r, x))
+            }
+        };
+        Iv::of(root(self.lo.max(0.0)).0, root(self.hi).1)
     }
     fn hull(&self, o: &Self) -> Self {
         Iv::of(self.lo.min(o.lo), self.hi.max(o.hi))
@@ -234,7 +298,23 @@ mod tests {
 
     #[test]
     fn operations_contain_the_exact_results() {
-        let vals = [0.1, -3.7, 1e-300, 7e300, 1.0 / 3.0, -2.5e-310, 12345.678];
+        let mut rng = crate::workload::Rng::new(5);
+        let mut vals = vec![
+            0.1,
+            -3.7,
+            1e-300,
+            7e300,
+            1.0 / 3.0,
+            -2.5e-310,
+            12345.678,
+            0.0,
+            3.0,
+        ];
+        // Random significands over a wide range of exponents, both signs.
+        vals.extend((0..60).map(|k| {
+            let e = (k as i32 % 30 - 15) * 20;
+            (rng.range(-1.0, 1.0)) * 2f64.powi(e)
+        }));
         for &a in &vals {
             for &b in &vals {
                 let (ra, rb) = (
@@ -242,6 +322,14 @@ mod tests {
                     Rational::from_f64(b).unwrap(),
                 );
                 let (ia, ib) = (Iv::exact(a), Iv::exact(b));
+                // An exact result stays a point (the error term is 0).
+                if a == 3.0 && b == 0.1 {
+                    assert!(ia.mul(&ib).width() > 0.0);
+                }
+                if (a, b) == (3.0, 3.0) {
+                    assert_eq!(ia.mul(&ib), Iv::exact(9.0));
+                    assert_eq!(ia.add(&ib).sqrt().mul(&Iv::exact(0.0)), Iv::exact(0.0));
+                }
                 assert!(contains(&ia.add(&ib), &Rational::from(&ra + &rb)));
                 assert!(contains(&ia.sub(&ib), &Rational::from(&ra - &rb)));
                 let m = ia.mul(&ib);
@@ -255,6 +343,7 @@ mod tests {
             }
             if a >= 0.0 {
                 let s = Iv::exact(a).sqrt();
+                assert!(s.width() <= 2.0 * f64::EPSILON * a.sqrt() || a < 1e-290);
                 let (lo, hi) = (
                     Rational::from_f64(s.lo()).unwrap(),
                     Rational::from_f64(s.hi()).unwrap(),
