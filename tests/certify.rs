@@ -44,6 +44,9 @@ fn check(s: &Swarm) -> (Enclosures, f64) {
     );
     let hb = e.h.expect("certified");
     inside(hb, &h, "H");
+    // The end-point interval arithmetic encloses it too.
+    let iv = enclose_with(&p, &qualities::<Iv>(s), Some(1.0), Some(s));
+    inside(iv.h.unwrap(), &h, "H (Iv)");
     holds(hb, p.objective(), "H");
     for (i, (b, x)) in e.cell_area.iter().zip(&a.cells).enumerate() {
         inside(*b, x, &format!("|W_{i}|"));
@@ -70,7 +73,7 @@ fn enclosures_contain_the_reference_on_random_swarms() {
     assert!(worst <= 1e-12, "relative width of H {worst}");
 }
 
-use ptzcov::certify::{Iv, enclose_with, reference_with};
+use ptzcov::certify::{Iv, enclose_with, qualities, reference_with};
 use ptzcov::coverage::{Region, Uniform};
 use ptzcov::kernel::Ellipse;
 

@@ -5,8 +5,9 @@
 //!
 //! Layering: this module reads the kernel, the arrangement and the partition; nothing there
 //! reads it. The enclosure code is generic over the interval arithmetic [`Arith`]: binary64
-//! with outward rounding ([`Iv`]) for speed, exact rationals rounded to a chosen number of bits
-//! ([`Big`]) to refine undecided comparisons and as the tests' independent reference.
+//! midpoint–radius balls ([`Ball`]) for speed, binary64 end-point intervals ([`Iv`]) as a
+//! cross-check, exact rationals rounded to a chosen number of bits ([`Big`]) to refine
+//! undecided comparisons and as the tests' independent reference.
 
 pub mod big;
 pub mod compare;
@@ -14,9 +15,11 @@ pub mod elementary;
 pub mod gradient;
 pub mod interval;
 
+pub use ball::Ball;
 pub use big::Big;
 pub use interval::{Arith, Iv};
 pub mod areas;
+pub mod ball;
 pub mod quality;
 pub mod vertices;
 
@@ -73,7 +76,7 @@ pub fn qualities<A: Arith>(swarm: &Swarm) -> Vec<A> {
 }
 
 /// Certified enclosures of H, the areas and the qualities of partition `p` of `swarm` (built
-/// by [`Partition::new`]), in binary64 interval arithmetic. The model they enclose is stated in
+/// by [`Partition::new`]), in binary64 midpoint–radius arithmetic ([`Ball`]). The model they enclose is stated in
 /// proofs/enclosures.md §0: the kernel's curves (every `f64` entry read exactly) and the
 /// paper's quality at the given states (eq. 12, the real-number formula).
 ///
@@ -93,22 +96,23 @@ pub fn qualities<A: Arith>(swarm: &Swarm) -> Vec<A> {
 pub fn enclose(p: &Partition, swarm: &Swarm) -> Enclosures {
     enclose_with(
         p,
-        &qualities::<Iv>(swarm),
+        &qualities::<Ball>(swarm),
         swarm.density.constant(),
         Some(swarm),
     )
 }
 
-/// [`enclose`] with given quality enclosures `q` (one per agent) and density `rho` (`None`: not
-/// constant, H not certified); the gradient only with a `swarm` (its states' Jacobians).
-pub fn enclose_with(
+/// [`enclose`] in arithmetic `A` with given quality enclosures `q` (one per agent) and density
+/// `rho` (`None`: not constant, H not certified); the gradient only with a `swarm` (its
+/// states' Jacobians).
+pub fn enclose_with<A: Arith>(
     p: &Partition,
-    q: &[Iv],
+    q: &[A],
     rho: Option<f64>,
     swarm: Option<&Swarm>,
 ) -> Enclosures {
     let counters = vertices::ParamCounters::default();
-    let ends = areas::edge_ends::<Iv>(p, &counters);
+    let ends = areas::edge_ends::<A>(p, &counters);
     let a = areas::areas(p, &ends, &|l| p.reference(l));
     let h = rho.map(|r| bounds(&areas::objective(p, &a, q, r)));
     let gradient = match (rho, swarm) {

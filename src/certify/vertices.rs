@@ -4,7 +4,8 @@
 //! arithmetic, or by the exact path where the sign cannot change (a tangency).
 //! proofs/enclosures.md §3.
 
-use super::interval::{Arith, Iv};
+use super::ball::Ball;
+use super::interval::Arith;
 use crate::kernel::{Curve, Ellipse, Param, Segment};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -32,7 +33,7 @@ const TIGHT: f64 = 16.0 * f64::EPSILON;
 /// The sign of the implicit form of `other` at the point of `on` at key (ellipse) or s
 /// (segment) `x`, an `f64` read exactly; `None` when the interval evaluation cannot tell.
 fn sign_at(on: &Curve, other: &Curve, x: f64) -> Option<bool> {
-    let v = form_at::<Iv>(on, other, x);
+    let v = form_at::<Ball>(on, other, x);
     if v.positive() {
         Some(true)
     } else if v.negative() {

@@ -1,0 +1,221 @@
+//! [`Ball`]: binary64 midpoint–radius arithmetic, the fast [`Arith`] of the certified step.
+//! A value is a midpoint v and a radius r with |X − v| ≤ r; each operation computes v in round
+//! to nearest and bounds the new radius from the operands' radii and the rounding of v (the
+//! exact TwoSum error for sums, half an ulp of v otherwise, the smallest subnormal below the
+//! normal range), every term of the bound rounded upward
+//! (proofs/enclosures.md §1).
+
+use super::interval::Arith;
+
+/// A binary64 ball `v ± r`.
+///
+/// ```
+/// use ptzcov::certify::{Arith, Ball};
+/// let x = Ball::exact(1.0).div(&Ball::exact(3.0)).scale(3.0);
+/// assert!(x.lo() <= 1.0 && 1.0 <= x.hi() && x.width() < 1e-15);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Ball {
+    v: f64,
+    r: f64,
+}
+
+const ENTIRE: Ball = Ball {
+    v: 0.0,
+    r: f64::INFINITY,
+};
+
+fn up(x: f64) -> f64 {
+    x.next_up()
+}
+
+fn down(x: f64) -> f64 {
+    x.next_down()
+}
+
+/// An upper bound of the rounding error of a round-to-nearest result `v`: half the gap to the
+/// next float away from 0 (exact: a power of two), or the smallest subnormal in the subnormal
+/// range (where half of it would round to 0).
+fn ulp(v: f64) -> f64 {
+    let a = v.abs();
+    if a >= 2.0 * f64::MIN_POSITIVE {
+        0.5 * (a.next_up() - a)
+    } else {
+        f64::from_bits(1)
+    }
+}
+
+/// a + b and an upper bound of its rounding error: Knuth's TwoSum error, exact unless the sum
+/// overflows (then the ball is unbounded anyway).
+fn sum(a: f64, b: f64) -> (f64, f64) {
+    let s = a + b;
+    let bb = s - a;
+    let e = (a - (s - bb)) + (b - bb);
+    (
+        s,
+        if e.is_finite() {
+            e.abs()
+        } else {
+            f64::INFINITY
+        },
+    )
+}
+
+/// `a + b` rounded up (for non-negative radii).
+fn add_up(a: f64, b: f64) -> f64 {
+    up(a + b)
+}
+
+/// `a · b` rounded up (a, b ≥ 0).
+fn mul_up(a: f64, b: f64) -> f64 {
+    up(a * b)
+}
+
+impl Ball {
+    fn of(v: f64, r: f64) -> Ball {
+        if v.is_finite() && r.is_finite() {
+            Ball { v, r }
+        } else {
+            ENTIRE
+        }
+    }
+}
+
+impl Arith for Ball {
+    fn exact(v: f64) -> Self {
+        Ball { v, r: 0.0 }
+    }
+    fn between(lo: f64, hi: f64) -> Self {
+        if lo == hi {
+            return Ball::exact(lo);
+        }
+        let v = lo + 0.5 * (hi - lo);
+        // hi − v and v − lo rounded up bound the exact distances.
+        Ball::of(v, up(hi - v).max(up(v - lo)))
+    }
+    fn lo(&self) -> f64 {
+        if self.r == 0.0 {
+            self.v
+        } else {
+            down(self.v - self.r)
+        }
+    }
+    fn hi(&self) -> f64 {
+        if self.r == 0.0 {
+            self.v
+        } else {
+            up(self.v + self.r)
+        }
+    }
+    fn add(&self, o: &Self) -> Self {
+        let (v, e) = sum(self.v, o.v);
+        Ball::of(v, add_up(add_up(self.r, o.r), e))
+    }
+    fn sub(&self, o: &Self) -> Self {
+        let (v, e) = sum(self.v, -o.v);
+        Ball::of(v, add_up(add_up(self.r, o.r), e))
+    }
+    fn mul(&self, o: &Self) -> Self {
+        // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v).
+        let v = self.v * o.v;
+        let r = add_up(
+            add_up(
+                mul_up(self.r, o.r),
+                add_up(mul_up(self.v.abs(), o.r), mul_up(o.v.abs(), self.r)),
+            ),
+            ulp(v),
+        );
+        Ball::of(v, r)
+    }
+    fn div(&self, o: &Self) -> Self {
+        let den = down(o.v.abs() - o.r);
+        if !(den > 0.0) {
+            return ENTIRE;
+        }
+        // X/Y − a/b = ((X − a)b − a(Y − b))/(Yb), |Y| ≥ |b| − r_b: at most
+        // (r_a + |a/b|·r_b)/(|b| − r_b); then the rounding of v = fl(a/b).
+        let v = self.v / o.v;
+        let ratio = add_up(v.abs(), ulp(v));
+        let num = add_up(self.r, mul_up(ratio, o.r));
+        Ball::of(v, add_up(up(num / den), ulp(v)))
+    }
+    fn sqrt(&self) -> Self {
+        let hi = self.hi();
+        if hi < 0.0 {
+            return ENTIRE;
+        }
+        let lo = self.lo().max(0.0);
+        // √ is monotone and correctly rounded.
+        Ball::between(down(lo.sqrt()).max(0.0), up(hi.sqrt()))
+    }
+    fn hull(&self, o: &Self) -> Self {
+        Ball::between(self.lo().min(o.lo()), self.hi().max(o.hi()))
+    }
+    fn widen(&self, r: f64) -> Self {
+        Ball::of(self.v, add_up(self.r, r))
+    }
+    fn pi() -> Self {
+        // f64 π < π < next_up(f64 π).
+        Ball::between(std::f64::consts::PI, up(std::f64::consts::PI))
+    }
+    fn precision() -> f64 {
+        f64::EPSILON / 2.0
+    }
+    fn neg(&self) -> Self {
+        Ball {
+            v: -self.v,
+            r: self.r,
+        }
+    }
+    fn positive(&self) -> bool {
+        self.v > self.r
+    }
+    fn negative(&self) -> bool {
+        -self.v > self.r
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rug::Rational;
+
+    fn contains(b: &Ball, x: &Rational) -> bool {
+        Rational::from_f64(b.lo()).unwrap() <= *x && *x <= Rational::from_f64(b.hi()).unwrap()
+    }
+
+    #[test]
+    fn operations_contain_the_exact_results() {
+        let mut rng = crate::workload::Rng::new(9);
+        let vals: Vec<f64> = (0..80)
+            .map(|k| rng.range(-1.0, 1.0) * 2f64.powi((k % 40 - 20) * 25))
+            .chain([0.0, 1.0, -3.0, 1e-310, 0.1])
+            .collect();
+        // Operands with radii: the exact value taken at an end.
+        for &a in &vals {
+            for &b in &vals {
+                for (ra, rb) in [(0.0, 0.0), (a.abs() * 1e-10, b.abs() * 3e-12)] {
+                    let (x, y) = (Ball::of(a, ra), Ball::of(b, rb));
+                    let xa = Rational::from_f64(a).unwrap() + Rational::from_f64(ra).unwrap();
+                    let yb = Rational::from_f64(b).unwrap() - Rational::from_f64(rb).unwrap();
+                    let checks = [
+                        (x.add(&y), Rational::from(&xa + &yb)),
+                        (x.sub(&y), Rational::from(&xa - &yb)),
+                        (x.mul(&y), Rational::from(&xa * &yb)),
+                    ];
+                    for (got, want) in checks {
+                        if got.r.is_finite() && got.hi().is_finite() && got.lo().is_finite() {
+                            assert!(contains(&got, &want), "{a} {b}: {got:?}");
+                        }
+                    }
+                    if yb != 0 {
+                        let q = x.div(&y);
+                        if q.hi().is_finite() && q.lo().is_finite() {
+                            assert!(contains(&q, &Rational::from(&xa / &yb)), "{a}/{b}");
+                        }
+                    }
+                }
+            }
+        }
+    }
+}
