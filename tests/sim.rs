@@ -16,6 +16,8 @@ fn settings(mode: Mode, t_final: f64) -> Settings {
         mode,
         max_backtracks: 30,
         max_steps: 100_000,
+        rtol: 1e-6,
+        atol: 1e-6,
     }
 }
 

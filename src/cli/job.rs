@@ -3,12 +3,12 @@
 
 use super::Failure;
 use crate::coverage::{AgentState, CameraMode, Partition, Swarm};
-use crate::io::run::{Trajectory, objective_csv, trajectory_csv};
+use crate::io::run::{GroundMotion, Trajectory, objective_csv, steps_csv, trajectory_csv};
 use crate::kernel::{Counters, Kernel};
 use crate::plot::Style;
 use crate::plot::chart::{Series, line_chart};
 use crate::scenario::Scenario;
-use crate::sim::{Mode, Settings, Step, Stop, simulate};
+use crate::sim::{Mode, Settings, Stats, Step, Stop, simulate};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
 use serde::Serialize;
@@ -19,6 +19,9 @@ use std::time::Instant;
 /// How the simulator steps (see [`Mode`]).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
 pub enum ModeArg {
+    /// The projected flow, integrated adaptively with local error control and event location;
+    /// the trajectory is sampled every --output-dt.
+    Flow,
     /// Explicit steps of dt, as in the paper; steps where H decreases are counted.
     Fixed,
     /// A step is accepted only if H does not decrease (the step length is halved until it
@@ -29,24 +32,57 @@ pub enum ModeArg {
 impl From<ModeArg> for Mode {
     fn from(m: ModeArg) -> Mode {
         match m {
+            ModeArg::Flow => Mode::Flow,
             ModeArg::Fixed => Mode::Fixed,
             ModeArg::Monotone => Mode::Monotone,
         }
     }
 }
 
+/// What a run records besides its trajectory.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum Record {
+    /// Every accepted step of the integrator, in steps.csv.
+    Steps,
+}
+
 /// The options `simulate` and `reproduce` share.
 #[derive(Debug, Args)]
 pub struct RunOptions {
     /// How the simulator steps.
-    #[arg(long, value_enum, default_value_t = ModeArg::Monotone)]
+    #[arg(long, value_enum, default_value_t = ModeArg::Flow)]
     pub mode: ModeArg,
     /// Simulate this long (seconds, positive) instead of the scenario's `t_final`.
     #[arg(long, value_name = "SECONDS", value_parser = super::positive_finite)]
     pub t_final: Option<f64>,
+    /// Flow mode: relative tolerance of the local error control [default: 1e-6]
+    #[arg(long, value_name = "TOL", value_parser = super::positive_finite)]
+    pub rtol: Option<f64>,
+    /// Flow mode: absolute tolerance of the local error control [default: the relative one]
+    #[arg(long, value_name = "TOL", value_parser = super::positive_finite)]
+    pub atol: Option<f64>,
+    /// Flow mode: the spacing of the output grid (seconds) [default: the scenario's dt]
+    #[arg(long, value_name = "SECONDS", value_parser = super::positive_finite)]
+    pub output_dt: Option<f64>,
+    /// Also record every accepted step (steps.csv).
+    #[arg(long, value_enum)]
+    pub record: Option<Record>,
     /// Do not show the progress bar (it is hidden anyway when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+}
+
+/// The files of a run's folder.
+pub struct RunFolder;
+
+impl RunFolder {
+    /// The files a run's folder may hold: those of [`RUN_FILES`] and [`STEPS_FILE`] (written
+    /// only with `--record steps`, but a previous run's is replaced like the others).
+    pub fn run_files() -> Vec<&'static str> {
+        let mut files = RUN_FILES.to_vec();
+        files.push(STEPS_FILE);
+        files
+    }
 }
 
 /// One run to do: a validated scenario, the case study it belongs to, and how to step.
@@ -56,8 +92,11 @@ pub struct Job {
     pub case: Option<&'static str>,
     /// The scenario, whose camera mode is the run's.
     pub scenario: Scenario,
-    /// The simulator settings: the scenario's, with the chosen mode and final time.
+    /// The simulator settings: the scenario's, with the chosen mode, final time, tolerances
+    /// and output spacing.
     pub settings: Settings,
+    /// Whether the run's folder gets steps.csv.
+    pub record_steps: bool,
 }
 
 impl Job {
@@ -68,18 +107,44 @@ impl Job {
         scenario: Scenario,
         options: &RunOptions,
     ) -> Result<Self, Failure> {
+        let mode: Mode = options.mode.into();
+        if mode != Mode::Flow {
+            let flags = [
+                ("--rtol", options.rtol.is_some()),
+                ("--atol", options.atol.is_some()),
+                ("--output-dt", options.output_dt.is_some()),
+            ];
+            if let Some((flag, _)) = flags.iter().find(|f| f.1) {
+                return Err(Failure::bad_input(vec![format!(
+                    "{flag} applies to --mode flow only (fixed and monotone modes record every step \
+                     of dt)"
+                )]));
+            }
+        }
         let mut s = scenario.simulation;
         if let Some(t_final) = options.t_final {
-            crate::sim::check_time_step(s.dt, t_final).map_err(|e| {
-                Failure::bad_input(vec![format!("--t-final: with simulation.dt = {e}")])
-            })?;
             s.t_final = t_final;
         }
-        let settings = Settings::from_scenario(&s, options.mode.into());
+        let check = |dt: f64, what: &str| {
+            crate::sim::check_time_step(dt, s.t_final)
+                .map_err(|e| Failure::bad_input(vec![format!("{what}{e}")]))
+        };
+        match options.output_dt {
+            Some(d) => {
+                check(d, "--output-dt: ")?;
+                s.dt = d;
+            }
+            None if options.t_final.is_some() => check(s.dt, "--t-final: with simulation.dt = ")?,
+            None => {}
+        }
+        let mut settings = Settings::from_scenario(&s, mode);
+        settings.rtol = options.rtol.unwrap_or(settings.rtol);
+        settings.atol = options.atol.unwrap_or(settings.rtol);
         Ok(Job {
             case,
             scenario,
             settings,
+            record_steps: options.record == Some(Record::Steps),
         })
     }
 
@@ -101,7 +166,7 @@ pub struct RunRow {
     pub case: Option<&'static str>,
     /// `"ptz"` or `"downward"`.
     pub camera: &'static str,
-    /// `"fixed"` or `"monotone"`.
+    /// `"flow"`, `"fixed"` or `"monotone"`.
     pub mode: &'static str,
     /// H at the final states.
     #[serde(rename = "final_H")]
@@ -111,10 +176,19 @@ pub struct RunRow {
     pub initial_h: f64,
     /// |Ω ∖ O| / |Ω| at the final states.
     pub covered_fraction: f64,
-    /// Steps taken (recorded instants after the initial one).
+    /// Steps taken: accepted steps of the integrator (in fixed and monotone modes, also the
+    /// recorded instants after the initial one).
     pub steps: usize,
-    /// Steps where H decreased (0 in monotone mode).
+    /// Evaluations of the right-hand side K·∇H (partition, H and gradient).
+    pub evaluations: usize,
+    /// Events located (flow mode): constraints becoming active or inactive, changes of the
+    /// partition's combinatorics.
+    pub events: usize,
+    /// Recorded instants where H is lower than at the one before (0 in monotone mode).
     pub h_decreases: usize,
+    /// Reversals of the ground velocity between consecutive recorded instants, over the pairs
+    /// of consecutive displacements ([`GroundMotion`]).
+    pub reversal_fraction: f64,
     /// Whether the final guaranteed regions overlap.
     pub overlapping_final: bool,
     /// Whether the final guaranteed regions all lie in Ω.
@@ -133,10 +207,29 @@ pub struct RunSummary {
     /// What `reproduce` also reports.
     #[serde(flatten)]
     pub run: RunRow,
-    /// Step lengths rejected by backtracking (monotone mode).
+    /// Steps refused: by the error control (flow mode) and by the H safeguard (monotone mode's
+    /// backtracking, the flow's safeguard).
     pub rejected_steps: usize,
+    /// Flow mode: the tolerances of the error control and the output spacing.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub tolerances: Option<Tolerances>,
+    /// The integrator's work over the run.
+    pub integrator: Stats,
+    /// The agents' ground motion on the recorded instants: reversals and path lengths.
+    pub ground_motion: GroundMotion,
     /// The kernel's work over the run.
     pub kernel_counters: Counters,
+}
+
+/// The tolerances of a flow run.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Tolerances {
+    /// Relative tolerance of the local error control.
+    pub rtol: f64,
+    /// Absolute tolerance.
+    pub atol: f64,
+    /// The spacing of the output grid (s).
+    pub output_dt: f64,
 }
 
 /// A finished run: its files (name and contents), summary and H(t).
@@ -223,6 +316,8 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
         )]));
     }
     let trajectory = Trajectory::of(&run.steps);
+    let tracks = trajectory.ground_tracks();
+    let motion = GroundMotion::of(&tracks);
     let (initial, initial_p) = at_states(swarm, &first.states);
     let (fin, final_p) = at_states(swarm, &last.states);
     let final_file = job
@@ -231,23 +326,36 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
         .with_states(&last.states)
         .and_then(|f| f.to_json())
         .map_err(|e| Failure::output(format!("cannot write the final state: {e}")))?;
+    let st = &job.settings;
+    let stats = run.stats;
+    let e = stats.events;
     let summary = RunSummary {
         run: RunRow {
             case: job.case,
             camera: swarm.camera.name(),
-            mode: job.settings.mode.name(),
+            mode: st.mode.name(),
             final_h: last.objective,
             initial_h: first.objective,
             covered_fraction: last.covered_area / final_p.region_area,
-            steps: run.steps.len() - 1,
+            steps: stats.accepted,
+            evaluations: stats.evaluations,
+            events: e.constraint_active + e.constraint_inactive + e.combinatorial,
             h_decreases: run.h_decreases,
+            reversal_fraction: motion.reversal_fraction,
             overlapping_final: final_p.regions_overlap(),
             inside_region_final: final_p.regions_inside(),
             stop: stop_name(run.stop),
             end_time: last.time,
             seconds,
         },
-        rejected_steps: run.rejected,
+        rejected_steps: stats.rejected_error + stats.rejected_safeguard,
+        tolerances: (st.mode == Mode::Flow).then_some(Tolerances {
+            rtol: st.rtol,
+            atol: st.atol,
+            output_dt: st.dt,
+        }),
+        integrator: stats,
+        ground_motion: motion,
         kernel_counters: run.counters,
     };
     let trajectory_json = serde_json::to_string(&trajectory)
@@ -259,9 +367,12 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
         final_file.into_bytes(),
         super::finite_json(&summary)?.into_bytes(),
         figure(&initial, &initial_p, &[])?,
-        figure(&fin, &final_p, &trajectory.ground_tracks())?,
+        figure(&fin, &final_p, &tracks)?,
     ];
-    let files = RUN_FILES.into_iter().zip(contents).collect();
+    let mut files: Vec<(&'static str, Vec<u8>)> = RUN_FILES.into_iter().zip(contents).collect();
+    if job.record_steps {
+        files.push((STEPS_FILE, steps_csv(&run.accepted).into_bytes()));
+    }
     let objective = run.steps.iter().map(|s| [s.time, s.objective]).collect();
     Ok(Outcome {
         files,
@@ -291,7 +402,10 @@ pub fn objective_figure(runs: &[&Outcome]) -> Result<Vec<u8>, Failure> {
     Ok(super::drawn(line_chart(&curves, "t (s)", "H"))?.into_bytes())
 }
 
-/// The files of one run's folder, as [`execute`] makes them.
+/// The file of the accepted steps, with `--record steps`.
+pub const STEPS_FILE: &str = "steps.csv";
+
+/// The files of one run's folder, as [`execute`] makes them (and [`STEPS_FILE`] if asked).
 pub const RUN_FILES: [&str; 7] = [
     "trajectory.csv",
     "trajectory.json",
@@ -315,17 +429,21 @@ pub fn write_folder(dir: &Path, files: Vec<(PathBuf, Vec<u8>)>) -> Result<(), Fa
         .map_err(|e| Failure::output(format!("cannot write {}: {e}", dir.display())))
 }
 
-/// The table of `runs`: case, camera, final H, covered %, H decreases, steps, why the run
-/// stopped, the time it stopped at and seconds.
+/// The table of `runs`: case, camera, final H, covered %, H decreases, steps, evaluations of
+/// the right-hand side, events, reversals of the ground velocity (%), why the run stopped, the
+/// time it stopped at and seconds.
 pub fn table(runs: &[RunRow]) -> String {
     let mut out = format!(
-        "{:<4}  {:<8}  {:>10}  {:>9}  {:>11}  {:>6}  {:<10}  {:>8}  {:>7}\n",
+        "{:<4}  {:<8}  {:>10}  {:>9}  {:>11}  {:>6}  {:>6}  {:>6}  {:>10}  {:<10}  {:>8}  {:>7}\n",
         "case",
         "camera",
         "final H",
         "covered %",
         "H decreases",
         "steps",
+        "evals",
+        "events",
+        "reversal %",
         "stop",
         "t (s)",
         "seconds"
@@ -333,13 +451,16 @@ pub fn table(runs: &[RunRow]) -> String {
     for r in runs {
         let _ = writeln!(
             out,
-            "{:<4}  {:<8}  {:>10.6}  {:>9.2}  {:>11}  {:>6}  {:<10}  {:>8.2}  {:>7.2}",
+            "{:<4}  {:<8}  {:>10.6}  {:>9.2}  {:>11}  {:>6}  {:>6}  {:>6}  {:>10.2}  {:<10}  {:>8.2}  {:>7.2}",
             r.case.unwrap_or("-"),
             r.camera,
             r.final_h,
             100.0 * r.covered_fraction,
             r.h_decreases,
             r.steps,
+            r.evaluations,
+            r.events,
+            100.0 * r.reversal_fraction,
             r.stop,
             r.end_time,
             r.seconds

@@ -25,7 +25,7 @@ pub struct ReproduceArgs {
     /// Folder holding case_study_I.json and case_study_II.json [default: the crate's data/]
     #[arg(long, value_name = "DIR")]
     pub data: Option<PathBuf>,
-    /// Mode, final time and progress bar.
+    /// Mode, final time, tolerances, output grid, recording and progress bar.
     #[command(flatten)]
     pub run: RunOptions,
 }
@@ -90,11 +90,12 @@ fn jobs(data: &Path, options: &RunOptions) -> Result<Vec<Job>, Failure> {
     }
 }
 
-/// Every file `reproduce` writes for `jobs`, relative to its folder.
+/// Every file `reproduce` may write for `jobs`, relative to its folder.
 fn output_names(jobs: &[Job]) -> Vec<PathBuf> {
+    let files = job::RunFolder::run_files();
     let runs = jobs.iter().flat_map(|j| {
         let folder = PathBuf::from(j.name());
-        job::RUN_FILES.iter().map(move |f| folder.join(f))
+        files.iter().map(move |f| folder.join(f))
     });
     let top = CASES
         .iter()

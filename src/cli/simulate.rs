@@ -12,11 +12,12 @@ pub struct SimulateArgs {
     /// and the tolerance.
     pub scenario: PathBuf,
     /// Folder to write the run into: trajectory.csv, trajectory.json, objective.csv, final.json,
-    /// summary.json, initial.svg, final.svg and objective.svg. Written all or nothing; an
-    /// existing folder is replaced only if it holds nothing but these files.
+    /// summary.json, initial.svg, final.svg and objective.svg (and steps.csv with --record
+    /// steps). Written all or nothing; an existing folder is replaced only if it holds nothing
+    /// but these files.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
-    /// Mode, final time and progress bar.
+    /// Mode, final time, tolerances, output grid, recording and progress bar.
     #[command(flatten)]
     pub run: RunOptions,
 }
@@ -25,9 +26,9 @@ pub struct SimulateArgs {
 /// prints the one-row table.
 pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
     let job = Job::new(None, super::load(&args.scenario)?, &args.run)?;
-    let names = job::RUN_FILES
-        .iter()
-        .chain(&["objective.svg"])
+    let names = job::RunFolder::run_files()
+        .into_iter()
+        .chain(["objective.svg"])
         .map(PathBuf::from);
     job::check_folder(&args.out, &names.collect::<Vec<_>>())?;
     let mut outcome = job::execute(&job, &job::progress_bar(&job, args.run.quiet))?;

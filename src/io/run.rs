@@ -1,5 +1,6 @@
-//! The data files of a simulation run: the trajectory as CSV and JSON, and H(t) with the covered
-//! area as CSV. Numbers are written in Rust's shortest round-trip form (`{}` in CSV, serde_json's
+//! The data files of a simulation run: the trajectory as CSV and JSON, H(t) with the covered area
+//! as CSV, the integrator's accepted steps as CSV, and the ground motion's chatter and path
+//! lengths. Numbers are written in Rust's shortest round-trip form (`{}` in CSV, serde_json's
 //! in JSON), so a run gives the same bytes every time and every number reads back exactly.
 
 use crate::coverage::STATE_NAMES;
@@ -28,6 +29,42 @@ pub fn trajectory_csv(steps: &[Step]) -> String {
     out.push('\n');
     for step in steps {
         let _ = write!(out, "{}", step.time);
+        for s in &step.states {
+            for v in s.to_array() {
+                let _ = write!(out, ",{v}");
+            }
+        }
+        out.push('\n');
+    }
+    out
+}
+
+/// `time,step_length,H,covered_area,x0,y0,z0,theta0,h0,delta0,x1,…`: one row per accepted step
+/// of the integrator (`--record steps`).
+///
+/// ```
+/// use ptzcov::coverage::AgentState;
+/// use ptzcov::sim::Step;
+/// let s = AgentState { x: 1.0, y: 0.5, z: 1.2, theta: 0.0, h: -0.1, delta: 0.3 };
+/// let step = Step { time: 0.25, states: vec![s], objective: 0.2, covered_area: 0.4, step_length: 0.25 };
+/// let csv = ptzcov::io::run::steps_csv(&[step]);
+/// assert_eq!(csv.lines().nth(1), Some("0.25,0.25,0.2,0.4,1,0.5,1.2,0,-0.1,0.3"));
+/// ```
+pub fn steps_csv(steps: &[Step]) -> String {
+    let agents = steps.first().map_or(0, |s| s.states.len());
+    let mut out = String::from("time,step_length,H,covered_area");
+    for i in 0..agents {
+        for name in STATE_NAMES {
+            let _ = write!(out, ",{name}{i}");
+        }
+    }
+    out.push('\n');
+    for step in steps {
+        let _ = write!(
+            out,
+            "{},{},{},{}",
+            step.time, step.step_length, step.objective, step.covered_area
+        );
         for s in &step.states {
             for v in s.to_array() {
                 let _ = write!(out, ",{v}");
@@ -121,5 +158,73 @@ impl Trajectory {
             .iter()
             .map(|a| a.x.iter().zip(&a.y).map(|(&x, &y)| [x, y]).collect())
             .collect()
+    }
+}
+
+/// How the agents' ground positions moved along a trajectory: how often the ground velocity
+/// reversed between consecutive samples (d_k · d_{k+1} < 0 for the displacements d_k between
+/// samples k and k + 1), and each agent's path length Σ|d_k| and start-to-end distance.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct GroundMotion {
+    /// Consecutive displacement pairs that point in opposite directions, over all agents.
+    pub reversals: usize,
+    /// Consecutive displacement pairs, both non-zero, over all agents.
+    pub pairs: usize,
+    /// reversals / pairs (0 when there are no pairs).
+    pub reversal_fraction: f64,
+    /// Each agent's ground path length.
+    pub path_length: Vec<f64>,
+    /// Each agent's distance from its first to its last ground position.
+    pub displacement: Vec<f64>,
+}
+
+impl GroundMotion {
+    /// The ground motion of `tracks` (one list of positions per agent, as
+    /// [`Trajectory::ground_tracks`]).
+    ///
+    /// ```
+    /// use ptzcov::io::run::GroundMotion;
+    /// // Forward, back, forward: two reversals in two pairs; path 3, displacement 1.
+    /// let m = GroundMotion::of(&[vec![[0.0, 0.0], [1.0, 0.0], [0.0, 0.0], [1.0, 0.0]]]);
+    /// assert_eq!((m.reversals, m.pairs, m.reversal_fraction), (2, 2, 1.0));
+    /// assert_eq!((m.path_length[0], m.displacement[0]), (3.0, 1.0));
+    /// ```
+    pub fn of(tracks: &[Vec<[f64; 2]>]) -> Self {
+        let (mut reversals, mut pairs) = (0, 0);
+        let mut path_length = Vec::with_capacity(tracks.len());
+        let mut displacement = Vec::with_capacity(tracks.len());
+        for track in tracks {
+            let d: Vec<[f64; 2]> = track
+                .windows(2)
+                .map(|w| [w[1][0] - w[0][0], w[1][1] - w[0][1]])
+                .collect();
+            for w in d.windows(2) {
+                let dot = w[0][0] * w[1][0] + w[0][1] * w[1][1];
+                let moving = |v: [f64; 2]| v != [0.0, 0.0];
+                if moving(w[0]) && moving(w[1]) {
+                    pairs += 1;
+                    if dot < 0.0 {
+                        reversals += 1;
+                    }
+                }
+            }
+            path_length.push(0.0 + d.iter().map(|v| v[0].hypot(v[1])).sum::<f64>());
+            displacement.push(match (track.first(), track.last()) {
+                (Some(a), Some(b)) => (b[0] - a[0]).hypot(b[1] - a[1]),
+                _ => 0.0,
+            });
+        }
+        let reversal_fraction = if pairs == 0 {
+            0.0
+        } else {
+            reversals as f64 / pairs as f64
+        };
+        GroundMotion {
+            reversals,
+            pairs,
+            reversal_fraction,
+            path_length,
+            displacement,
+        }
     }
 }

@@ -1,16 +1,41 @@
 //! The swarm simulator: single-integrator kinematics (eqs. 7–11) under the control law
-//! u = K·∇H (eqs. 18–22), with the state constraints kept by saturation and projection.
+//! u = K·∇H (eqs. 18–22), with the state constraints kept.
 //!
-//! Two stepping modes. `Fixed`: explicit steps of `dt`, as in the paper's simulations; steps
-//! where H decreases are counted, never hidden. `Monotone`: a step is accepted only if the exact H
-//! does not decrease, halving the step length until it does.
+//! Three modes. `Flow` (the default): the continuous-time law integrated as the projected flow
+//! Ẋ = Π(K·∇H) by an adaptive Runge–Kutta–Chebyshev method ([`rkc`]) with local error control,
+//! every non-smooth event located within its step ([`events`]) and H kept non-decreasing by an
+//! [`Acceptance`] safeguard; the trajectory is sampled on a uniform output grid. `Fixed`:
+//! explicit steps of `dt`, as in the paper's simulations; steps where H decreases are counted,
+//! never hidden. `Monotone`: a step is accepted only if the exact H does not decrease, halving
+//! the step length until it does. proofs/flow.md has the mathematics.
+//!
+//! | module | what |
+//! |---|---|
+//! | [`constraints`] | the constraint set, saturation, the tangent cone |
+//! | `field` | the right-hand side Π(K·∇H) of the flow |
+//! | [`events`] | the partition's combinatorial signature and bisection |
+//! | [`rkc`] | the Runge–Kutta–Chebyshev coefficients, error estimate and dense output |
+//! | `flow` | the adaptive integrator |
+//! | `stepping` | the fixed and monotone steppers |
 
-use crate::coverage::{AgentState, CameraMode, Partition, Region, Swarm, gradient};
-use crate::kernel::{Counters, Kernel};
+pub mod constraints;
+pub mod events;
+mod field;
+mod flow;
+pub mod rkc;
+mod stepping;
 
-/// How steps are taken.
+pub use constraints::{effective_velocity, project_to_region};
+
+use crate::coverage::{AgentState, Swarm};
+use crate::kernel::Counters;
+use serde::Serialize;
+
+/// How the law is integrated.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Mode {
+    /// The projected flow, adaptive with error control and event location.
+    Flow,
     /// Explicit steps of `dt`.
     Fixed,
     /// Backtracking on the step length until H does not decrease.
@@ -18,9 +43,10 @@ pub enum Mode {
 }
 
 impl Mode {
-    /// `"fixed"` or `"monotone"`.
+    /// `"flow"`, `"fixed"` or `"monotone"`.
     pub fn name(&self) -> &'static str {
         match self {
+            Mode::Flow => "flow",
             Mode::Fixed => "fixed",
             Mode::Monotone => "monotone",
         }
@@ -30,22 +56,32 @@ impl Mode {
 /// Simulation settings.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Settings {
-    /// Nominal step length (s).
+    /// Step length of fixed and monotone modes; the spacing of the output grid in flow mode.
     pub dt: f64,
     /// Final time (s).
     pub t_final: f64,
     /// Gains K for the inputs (q, z, θ, h, δ).
     pub gains: [f64; 5],
-    /// Stop when every component of the effective velocity (see [`effective_velocity`]) is below
-    /// this.
+    /// Stop when every component of the velocity (the projected field in flow mode, the
+    /// [`effective_velocity`] otherwise) is below this.
     pub tolerance: f64,
     /// Stepping mode.
     pub mode: Mode,
-    /// Halvings of the step before a monotone step gives up.
+    /// Halvings of the step before a monotone step (or the flow's safeguard) gives up.
     pub max_backtracks: u32,
-    /// A cap on the number of steps.
+    /// A cap on the number of steps tried.
     pub max_steps: usize,
+    /// Relative tolerance of the flow's local error control.
+    pub rtol: f64,
+    /// Absolute tolerance of the flow's local error control.
+    pub atol: f64,
 }
+
+/// The flow's default relative tolerance.
+pub const DEFAULT_RTOL: f64 = 1e-6;
+/// The flow's default absolute tolerance: the relative one, the states (lengths in the units of
+/// Ω, angles in radians) being of order one.
+pub const DEFAULT_ATOL: f64 = DEFAULT_RTOL;
 
 /// The most steps of `dt` a run may need to reach its final time: with the 30 halvings of
 /// monotone mode a step is still more than 2⁻⁵² of the time reached, so time always advances.
@@ -73,8 +109,9 @@ pub fn check_time_step(dt: f64, t_final: f64) -> Result<(), String> {
 }
 
 impl Settings {
-    /// The settings of a scenario file's `simulation` section, stepping in `mode`. The step cap
-    /// is 50 nominal runs' worth of steps, enough for backtracking to shorten most of them.
+    /// The settings of a scenario file's `simulation` section, stepping in `mode`, with the
+    /// default tolerances. The step cap is 50 nominal runs' worth of steps, enough for
+    /// backtracking to shorten most of them.
     pub fn from_scenario(s: &crate::scenario::SimulationSettings, mode: Mode) -> Settings {
         let g = &s.gains;
         let nominal = (s.t_final / s.dt).ceil().min(MAX_NOMINAL_STEPS) as usize;
@@ -86,6 +123,8 @@ impl Settings {
             mode,
             max_backtracks: 30,
             max_steps: 50 * nominal + 1000,
+            rtol: DEFAULT_RTOL,
+            atol: DEFAULT_ATOL,
         }
     }
 }
@@ -101,7 +140,8 @@ pub struct Step {
     pub objective: f64,
     /// The area of Ω covered by some guaranteed region.
     pub covered_area: f64,
-    /// The step length taken to get here (0 for the initial instant).
+    /// The length of the step that led here (0 for the initial instant); on the flow's output
+    /// grid, the length of the accepted step the instant lies in.
     pub step_length: f64,
 }
 
@@ -110,216 +150,155 @@ pub struct Step {
 pub enum Stop {
     /// Reached `t_final`.
     FinalTime,
-    /// Every component of the effective velocity fell below the tolerance: the state has
-    /// stopped changing.
+    /// Every component of the velocity fell below the tolerance: the state has stopped
+    /// changing.
     Converged,
-    /// Monotone mode found no step that does not decrease H.
+    /// No step length kept H from decreasing (monotone mode, or the flow's safeguard).
     NoAscent,
     /// Reached `max_steps`.
     StepLimit,
 }
 
+/// Counts of the events a flow run met, each located within its step.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Events {
+    /// A constraint became active (z, h or δ at the end of its range, q on ∂Ω).
+    pub constraint_active: usize,
+    /// An active constraint stopped binding.
+    pub constraint_inactive: usize,
+    /// The partition's combinatorics changed: a tangency, a crossing of ∂Ω, a tie of quality.
+    pub combinatorial: usize,
+}
+
+/// The integrator's work over a run.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize)]
+pub struct Stats {
+    /// Accepted steps.
+    pub accepted: usize,
+    /// Steps refused by the local error control (flow mode).
+    pub rejected_error: usize,
+    /// Steps refused by the H safeguard (monotone mode's backtracking, the flow's safeguard):
+    /// how often the safeguard rather than the error control shortened a step.
+    pub rejected_safeguard: usize,
+    /// Steps shortened to end at a located event (flow mode).
+    pub shortened_by_event: usize,
+    /// Evaluations of the right-hand side K·∇H (partition, H and gradient), all included.
+    pub evaluations: usize,
+    /// Of these, for the spectral radius (flow mode).
+    pub spectral_evaluations: usize,
+    /// Partitions made without the gradient: H of a rejected step length, H and the
+    /// combinatorics while locating an event or on the output grid.
+    pub partitions: usize,
+    /// Of the evaluations and partitions, those made while locating events (flow mode).
+    pub event_evaluations: usize,
+    /// The most stages one step took (flow mode).
+    pub max_stages: usize,
+    /// The events met.
+    pub events: Events,
+}
+
 /// A whole run.
 #[derive(Debug, Clone)]
 pub struct Run {
-    /// The recorded instants, the initial one first.
+    /// The recorded instants, the initial one first: every step in fixed and monotone modes,
+    /// the output grid (multiples of `dt`, then the final instant) in flow mode.
     pub steps: Vec<Step>,
-    /// Steps where H decreased (fixed mode; always 0 in monotone mode).
+    /// Every accepted step, the initial instant first (the same as `steps` in fixed and
+    /// monotone modes).
+    pub accepted: Vec<Step>,
+    /// Recorded instants where H is lower than at the one before.
     pub h_decreases: usize,
-    /// Step lengths rejected by backtracking (monotone mode).
-    pub rejected: usize,
     /// Why it stopped.
     pub stop: Stop,
+    /// The integrator's work.
+    pub stats: Stats,
     /// The kernel's counters over the run.
     pub counters: Counters,
 }
 
-/// The closest point of convex Ω to `p` (p itself if inside), nudged so it is inside exactly.
-pub fn project_to_region(region: &Region, p: [f64; 2]) -> [f64; 2] {
-    if region.contains(p) {
-        return p;
+/// A step about to be accepted: the swarm before and after it, H at both, and its length.
+#[derive(Debug, Clone, Copy)]
+pub struct Proposal<'a> {
+    /// The swarm at the start of the step.
+    pub before: &'a Swarm,
+    /// The swarm at its end.
+    pub after: &'a Swarm,
+    /// H at the start.
+    pub h_before: f64,
+    /// H at the end.
+    pub h_after: f64,
+    /// The step's length (s).
+    pub length: f64,
+}
+
+/// The seam where a step's acceptance is decided after the error control has passed it:
+/// monotone mode and the flow's safeguard refuse a step that decreases H, and a refused step is
+/// halved and tried again. A certified test (H's enclosures at both ends) plugs in here.
+///
+/// ```
+/// use ptzcov::sim::{simulate_with, Mode, Proposal, Settings};
+/// let s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_I.json")).unwrap();
+/// let settings = Settings { t_final: 0.5, ..Settings::from_scenario(&s.simulation, Mode::Flow) };
+/// // Accept a step only if H grows by at least 10⁻¹² of its value.
+/// let mut strict = |p: &Proposal| p.h_after >= p.h_before * (1.0 + 1e-12);
+/// let run = simulate_with(&s.swarm, &settings, &mut strict, &mut |_| {});
+/// assert!(run.accepted.windows(2).all(|w| w[1].objective >= w[0].objective));
+/// ```
+pub trait Acceptance {
+    /// Whether the step may be taken.
+    fn accept(&mut self, p: &Proposal) -> bool;
+}
+
+impl<F: FnMut(&Proposal) -> bool> Acceptance for F {
+    fn accept(&mut self, p: &Proposal) -> bool {
+        self(p)
     }
-    let v = region.vertices();
-    let mut best = v[0];
-    let mut best_d = f64::INFINITY;
-    for i in 0..v.len() {
-        let (a, b) = (v[i], v[(i + 1) % v.len()]);
-        let ab = [b[0] - a[0], b[1] - a[1]];
-        let t = (((p[0] - a[0]) * ab[0] + (p[1] - a[1]) * ab[1]) / (ab[0] * ab[0] + ab[1] * ab[1]))
-            .clamp(0.0, 1.0);
-        let q = [a[0] + t * ab[0], a[1] + t * ab[1]];
-        let d = (q[0] - p[0]).hypot(q[1] - p[1]);
-        if d < best_d {
-            (best, best_d) = (q, d);
-        }
+}
+
+/// The default acceptance: H does not decrease (as computed).
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NonDecreasing;
+
+impl Acceptance for NonDecreasing {
+    fn accept(&mut self, p: &Proposal) -> bool {
+        p.h_after >= p.h_before
     }
-    // Rounding may leave the foot a hair outside: pull it toward the centroid until inside.
-    let n = v.len() as f64;
-    let centre = [
-        v.iter().map(|x| x[0]).sum::<f64>() / n,
-        v.iter().map(|x| x[1]).sum::<f64>() / n,
-    ];
-    let mut w = 1e-12;
-    let mut q = best;
-    while !region.contains(q) {
-        q = [
-            best[0] + w * (centre[0] - best[0]),
-            best[1] + w * (centre[1] - best[1]),
-        ];
-        w *= 2.0;
-    }
-    q
 }
 
-/// One agent's state after moving with velocity `v` for `alpha`, with the constraints kept: z
-/// and δ saturated to their ranges, h to (−h_max, h_max) by a margin of 10⁻⁹·h_max, q projected
-/// onto Ω.
-fn advance_agent(
-    region: &Region,
-    a: &crate::coverage::Agent,
-    v: &[f64; 6],
-    alpha: f64,
-) -> [f64; 6] {
-    let s = a.state.to_array();
-    let mut x: [f64; 6] = std::array::from_fn(|k| s[k] + alpha * v[k]);
-    let l = &a.limits;
-    let q = project_to_region(region, [x[0], x[1]]);
-    (x[0], x[1]) = (q[0], q[1]);
-    x[2] = x[2].clamp(l.z_min, l.z_max);
-    let h_lim = l.h_max * (1.0 - 1e-9);
-    x[4] = x[4].clamp(-h_lim, h_lim);
-    x[5] = x[5].clamp(l.delta_min, l.delta_max);
-    x
-}
-
-/// Every agent's state after moving with velocity `u` for `alpha` ([`advance_agent`]).
-fn advance(swarm: &Swarm, u: &[[f64; 6]], alpha: f64) -> Vec<AgentState> {
-    swarm
-        .agents
-        .iter()
-        .zip(u)
-        .map(|(a, v)| AgentState::from_array(advance_agent(&swarm.region, a, v, alpha)))
-        .collect()
-}
-
-/// The velocity the constraints let through: each input `u` as it is where a step of `dt` keeps
-/// the state within its limits (q in Ω, z and δ in range, |h| inside its margin), else the
-/// constrained displacement of that step over `dt` (0 for a state pressed against its limit).
-/// It does not depend on whether `dt·u` changes the state in floating point, so a tiny step
-/// never looks like convergence.
-pub fn effective_velocity(swarm: &Swarm, u: &[[f64; 6]], dt: f64) -> Vec<[f64; 6]> {
-    swarm
-        .agents
-        .iter()
-        .zip(u)
-        .map(|(a, v)| {
-            let s = a.state.to_array();
-            let moved = advance_agent(&swarm.region, a, v, dt);
-            let free: [f64; 6] = std::array::from_fn(|k| s[k] + dt * v[k]);
-            let q_free = moved[0] == free[0] && moved[1] == free[1];
-            std::array::from_fn(|k| {
-                let unconstrained = if k < 2 { q_free } else { moved[k] == free[k] };
-                if unconstrained {
-                    v[k]
-                } else {
-                    (moved[k] - s[k]) / dt
-                }
-            })
-        })
-        .collect()
-}
-
-fn with_states(swarm: &Swarm, states: &[AgentState]) -> Swarm {
-    let mut s = swarm.clone();
-    for (a, st) in s.agents.iter_mut().zip(states) {
-        a.state = *st;
-    }
-    s
-}
-
-/// The control input u = K·∇H of every agent, zero for inputs its camera mode lacks.
-fn control(swarm: &Swarm, p: &Partition, gains: &[f64; 5]) -> Vec<[f64; 6]> {
-    let active = swarm.camera.active();
-    let k = [gains[0], gains[0], gains[1], gains[2], gains[3], gains[4]];
-    gradient(p, swarm)
-        .iter()
-        .map(|g| std::array::from_fn(|c| if active[c] { k[c] * g.value[c] } else { 0.0 }))
-        .collect()
-}
-
-/// Simulates `swarm` from its current states. `progress(t)` is called after every step.
+/// Simulates `swarm` from its current states with [`NonDecreasing`] acceptance. `progress(t)`
+/// is called after every accepted step.
 ///
 /// ```
 /// use ptzcov::sim::{simulate, Mode, Settings};
 /// let s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_I.json")).unwrap();
-/// let settings = Settings { dt: 0.1, t_final: 0.5, gains: [1.0; 5], tolerance: 1e-9, mode: Mode::Monotone, max_backtracks: 30, max_steps: 100 };
+/// let settings = Settings { t_final: 0.5, ..Settings::from_scenario(&s.simulation, Mode::Monotone) };
 /// let run = simulate(&s.swarm, &settings, &mut |_| {});
 /// assert!(run.steps.windows(2).all(|w| w[1].objective >= w[0].objective));
 /// ```
 pub fn simulate(swarm: &Swarm, settings: &Settings, progress: &mut dyn FnMut(f64)) -> Run {
-    let kernel = Kernel::new();
-    let mut current = swarm.clone();
-    if current.camera == CameraMode::Downward {
-        current.agents.iter_mut().for_each(|a| a.state.h = 0.0);
+    simulate_with(swarm, settings, &mut NonDecreasing, progress)
+}
+
+/// [`simulate`] with the acceptance test `accept` (used by monotone mode and the flow's
+/// safeguard; fixed mode accepts every step).
+pub fn simulate_with(
+    swarm: &Swarm,
+    settings: &Settings,
+    accept: &mut dyn Acceptance,
+    progress: &mut dyn FnMut(f64),
+) -> Run {
+    let mut start = swarm.clone();
+    if start.camera == crate::coverage::CameraMode::Downward {
+        start.agents.iter_mut().for_each(|a| a.state.h = 0.0);
     }
-    let mut part = Partition::new(&current, &kernel);
-    let record = |s: &Swarm, p: &Partition, time: f64, step_length: f64| Step {
-        time,
-        states: s.agents.iter().map(|a| a.state).collect(),
-        objective: p.objective(),
-        covered_area: p.covered_area(),
-        step_length,
+    let mut run = match settings.mode {
+        Mode::Flow => flow::integrate(&start, settings, accept, progress),
+        Mode::Fixed | Mode::Monotone => stepping::step(&start, settings, accept, progress),
     };
-    let mut steps = vec![record(&current, &part, 0.0, 0.0)];
-    let (mut t, mut h_decreases, mut rejected) = (0.0, 0, 0);
-    let stop = loop {
-        let u = control(&current, &part, &settings.gains);
-        let still = effective_velocity(&current, &u, settings.dt)
-            .iter()
-            .flatten()
-            .all(|v| v.abs() < settings.tolerance);
-        if still {
-            break Stop::Converged;
-        }
-        // Within a hair of t_final (accumulated rounding of t), the run has reached it.
-        if settings.t_final - t <= 1e-9 * settings.dt {
-            break Stop::FinalTime;
-        }
-        if steps.len() > settings.max_steps {
-            break Stop::StepLimit;
-        }
-        let mut alpha = settings.dt.min(settings.t_final - t);
-        let mut tries = 0;
-        let (next, next_part) = loop {
-            let cand = with_states(&current, &advance(&current, &u, alpha));
-            let p = Partition::new(&cand, &kernel);
-            if settings.mode == Mode::Fixed || p.objective() >= part.objective() {
-                break (Some(cand), p);
-            }
-            rejected += 1;
-            tries += 1;
-            if tries > settings.max_backtracks {
-                break (None, p);
-            }
-            alpha *= 0.5;
-        };
-        let Some(next) = next else {
-            break Stop::NoAscent;
-        };
-        if next_part.objective() < part.objective() {
-            h_decreases += 1;
-        }
-        t += alpha;
-        current = next;
-        part = next_part;
-        steps.push(record(&current, &part, t, alpha));
-        progress(t);
-    };
-    Run {
-        steps,
-        h_decreases,
-        rejected,
-        stop,
-        counters: kernel.counters(),
-    }
+    run.h_decreases = run
+        .steps
+        .windows(2)
+        .filter(|w| w[1].objective < w[0].objective)
+        .count();
+    run
 }
