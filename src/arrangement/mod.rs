@@ -4,12 +4,14 @@
 //! [`Kernel`]. The classification rule is in proofs/partition.md.
 
 pub mod candidates;
+pub mod check;
 mod rotation;
 
-pub use rotation::HalfEdge;
+pub use rotation::{HalfEdge, Turn};
 
 use crate::kernel::{
-    Curve, Ellipse, EllipseRelation, IntersectionPoint, Kernel, Param, Sample, Segment, Side,
+    Curve, Ellipse, EllipseRelation, IntersectionPoint, Kernel, Param, RefinedParam, Sample,
+    Segment, Side,
 };
 use candidates::{overlap, overlapping_pairs};
 use smallvec::SmallVec;
@@ -50,10 +52,14 @@ pub struct Edge {
     pub to: Option<usize>,
     /// Start parameter: angle φ on an ellipse, s on a segment.
     pub start: f64,
-    /// End parameter, greater than `start` (angles unwrapped).
+    /// End parameter, not less than `start` (angles unwrapped; equal only for distinct
+    /// vertices closer than `f64` resolves: the order of vertices is exact, not their angles).
     pub end: f64,
-    /// On an ellipse, (cos, sin) of `start` and of `end`, from the exact keys.
+    /// On an ellipse, (cos, sin) of `start` and of `end`, to `f64` precision
+    /// ([`Kernel::refine`]).
     pub cos_sin: [[f64; 2]; 2],
+    /// Where the parameters of its start and end vertices are kept.
+    params: [ParamRef; 2],
     /// Where [`Arrangement::inside`] keeps the ellipse curves strictly containing the sub-arc.
     pub(crate) inside: std::ops::Range<usize>,
     /// Where it lies relative to Ω.
@@ -73,6 +79,13 @@ impl Edge {
         }
     }
 }
+
+/// Where a vertex's exact parameter on a curve is kept: twice the global number of the kernel's
+/// point, plus 1 for its parameter on the second curve; [`NO_PARAM`] for none.
+type ParamRef = u32;
+
+/// No parameter (a closed curve meeting nothing).
+const NO_PARAM: ParamRef = u32::MAX;
 
 /// Two curves meeting at a vertex, with their intersection multiplicity there.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -132,6 +145,10 @@ pub struct Arrangement {
     pub curve_of_input: Vec<usize>,
     /// The containment sets of all sub-arcs, end to end.
     containment: Vec<usize>,
+    /// The kernel's answers, each common point with its parameters on both curves.
+    points: Vec<Vec<IntersectionPoint>>,
+    /// The global number of each answer's first point.
+    point_offsets: Vec<u32>,
 }
 
 /// Union–find with the smallest index as representative.
@@ -154,16 +171,6 @@ impl Dsu {
         self.0[hi] = lo;
     }
 }
-
-/// A sub-arc before it is stored: end vertices, parameter range with (cos, sin) at its ends, and
-/// a sample.
-type Span = (
-    Option<usize>,
-    Option<usize>,
-    [f64; 2],
-    [[f64; 2]; 2],
-    Sample,
-);
 
 /// A point of one curve met by another curve: the kernel's point `point`, seen from its first
 /// or second curve.
@@ -233,6 +240,10 @@ impl Collector {
         if i.first { &p.on_first } else { &p.on_second }
     }
 
+    fn param_ref(&self, i: &Incidence) -> ParamRef {
+        2 * self.id(i) as u32 + (!i.first) as u32
+    }
+
     fn multiplicity(&self, i: &Incidence) -> u8 {
         self.point(i).multiplicity
     }
@@ -241,11 +252,13 @@ impl Collector {
 /// Buffers reused from curve to curve while splitting.
 #[derive(Default)]
 struct Scratch {
-    spans: Vec<Span>,
     inside: Vec<usize>,
     vertices: Vec<usize>,
-    angles: Vec<f64>,
-    cos_sin: Vec<[f64; 2]>,
+    refined: Vec<RefinedParam>,
+    params: Vec<ParamRef>,
+    /// Per vertex, the first ellipse curve that refined it and the point's (cos, sin) there:
+    /// the other ellipses through the vertex project this one point.
+    anchors: Vec<Option<(usize, [f64; 2])>>,
 }
 
 /// `neighbors` as ranges into one list: the curves each curve was paired with.
@@ -285,6 +298,22 @@ impl Arrangement {
     /// Builds the arrangement of `ellipses` (each with its owner) and, if given, the edges of a
     /// convex Ω listed counter-clockwise.
     pub fn build(
+        kernel: &Kernel,
+        ellipses: &[(Ellipse, usize)],
+        region: Option<&[Segment]>,
+    ) -> Arrangement {
+        let arr = Arrangement::build_unchecked(kernel, ellipses, region);
+        #[cfg(debug_assertions)]
+        if let Err(e) = arr.check(&Kernel::new()) {
+            // A fresh kernel, so the checks are not counted as the build's work.
+            panic!("arrangement invariant violated: {e}");
+        }
+        arr
+    }
+
+    /// [`Arrangement::build`] without the invariant check of debug builds (the partition checks
+    /// the arrangement with its own invariants).
+    pub(crate) fn build_unchecked(
         kernel: &Kernel,
         ellipses: &[(Ellipse, usize)],
         region: Option<&[Segment]>,
@@ -464,8 +493,13 @@ impl Arrangement {
             edges: Vec::with_capacity(positions.len() + n_ell),
             containment: Vec::with_capacity(2 * positions.len() + n_ell),
             curve_of_input,
+            points: Vec::new(),
+            point_offsets: Vec::new(),
         };
-        let mut scratch = Scratch::default();
+        let mut scratch = Scratch {
+            anchors: vec![None; arr.vertices.len()],
+            ..Scratch::default()
+        };
         for c in 0..arr.curves.len() {
             let ps = &positions[curve_positions[c].clone()];
             scratch.vertices.clear();
@@ -495,7 +529,25 @@ impl Arrangement {
             }
         }
         arr.place(kernel, n_ell, edges_in);
+        (arr.points, arr.point_offsets) = (col.lists, col.offsets);
         arr
+    }
+
+    /// The exact parameters, on its own curve, of the start and end vertices of sub-arc `e`
+    /// (`None` for a closed curve that meets nothing).
+    pub fn end_params(&self, e: usize) -> [Option<&Param>; 2] {
+        self.edges[e].params.map(|r| {
+            (r != NO_PARAM).then(|| {
+                let id = r / 2;
+                let list = self.point_offsets.partition_point(|&o| o <= id) - 1;
+                let p = &self.points[list][(id - self.point_offsets[list]) as usize];
+                if r % 2 == 0 {
+                    &p.on_first
+                } else {
+                    &p.on_second
+                }
+            })
+        })
     }
 
     /// The ellipse curves (indices into `curves`) that strictly contain sub-arc `e`, increasing.
@@ -519,61 +571,98 @@ impl Arrangement {
         let curve = self.curves[c].curve;
         let is_ellipse = matches!(curve, Curve::Ellipse(_));
         let param = |i: usize| col.param(&ps[i].inc);
-        let vs = &scratch.vertices;
         let k = ps.len();
-        let spans = &mut scratch.spans;
-        spans.clear();
-        if k == 0 {
-            let pi = std::f64::consts::PI;
-            spans.push((None, None, [-pi, pi], [[-1.0, 0.0]; 2], Sample::Key(0.0)));
-        } else {
-            let (angles, cs) = (&mut scratch.angles, &mut scratch.cos_sin);
-            angles.clear();
-            angles.extend((0..k).map(|i| param(i).angle()));
-            cs.clear();
-            cs.extend((0..k).map(|i| {
-                if is_ellipse {
-                    param(i).cos_sin()
-                } else {
-                    [0.0; 2]
-                }
-            }));
-            for i in 0..k - 1 {
-                let s = kernel.sample_between(param(i), param(i + 1));
-                spans.push((
-                    Some(vs[i]),
-                    Some(vs[i + 1]),
-                    [angles[i], angles[i + 1]],
-                    [cs[i], cs[i + 1]],
-                    s,
-                ));
-            }
-            if is_ellipse {
-                let s = kernel.sample_wrapping(param(0), param(k - 1));
-                let tau = 2.0 * std::f64::consts::PI;
-                spans.push((
-                    Some(vs[k - 1]),
-                    Some(vs[0]),
-                    [angles[k - 1], angles[0] + tau],
-                    [cs[k - 1], cs[0]],
-                    s,
-                ));
-            }
+        // End points to f64 precision on an ellipse, kept in the exact order (a refined value
+        // never passes its predecessor's).
+        let refined = &mut scratch.refined;
+        refined.clear();
+        scratch.params.clear();
+        scratch
+            .params
+            .extend(ps.iter().map(|p| col.param_ref(&p.inc)));
+        for (pos, &v) in ps.iter().zip(&scratch.vertices) {
+            let at = col.param(&pos.inc);
+            let r = match &curve {
+                Curve::Ellipse(e) => match scratch.anchors[v] {
+                    Some((a, u)) => {
+                        let Curve::Ellipse(from) = &self.curves[a].curve else {
+                            unreachable!("anchors are ellipses")
+                        };
+                        kernel.project(e, from, u, at)
+                    }
+                    None => {
+                        let r = kernel.refine(e, &self.curves[pos.inc.other as usize].curve, at);
+                        scratch.anchors[v] = Some((c, r.cos_sin));
+                        r
+                    }
+                },
+                Curve::Segment(_) => RefinedParam {
+                    key: at.key(),
+                    angle: at.key(),
+                    cos_sin: [0.0; 2],
+                },
+            };
+            let r = match refined.last() {
+                Some(prev) if prev.key > r.key => *prev,
+                _ => r,
+            };
+            refined.push(r);
         }
+        let (vs, refined, prefs) = (&scratch.vertices, &scratch.refined, &scratch.params);
+        // Sub-arc `idx` runs from position idx to the next; an ellipse's last one wraps round
+        // through φ = π to its first position.
+        let sample = |idx: usize| match (k, (idx + 1) % k.max(1)) {
+            (0, _) => Sample::Key(0.0),
+            (_, 0) => kernel.sample_wrapping(param(0), param(k - 1)),
+            (_, j) => kernel.sample_between(param(idx), param(j)),
+        };
+        let sub_arc = |idx: usize, sample: Sample, inside: std::ops::Range<usize>| {
+            let pi = std::f64::consts::PI;
+            let (range, cos_sin, ends, params) = if k == 0 {
+                ([-pi, pi], [[-1.0, 0.0]; 2], [None, None], [NO_PARAM; 2])
+            } else {
+                let (i, j) = (idx, (idx + 1) % k);
+                let turn = if j == 0 { 2.0 * pi } else { 0.0 };
+                (
+                    [refined[i].angle, refined[j].angle + turn],
+                    [refined[i].cos_sin, refined[j].cos_sin],
+                    [Some(vs[i]), Some(vs[j])],
+                    [prefs[i], prefs[j]],
+                )
+            };
+            Edge {
+                curve: c,
+                from: ends[0],
+                to: ends[1],
+                start: range[0],
+                end: range[1],
+                cos_sin,
+                params,
+                inside,
+                placement: Placement::Inside,
+                sample,
+            }
+        };
+        let n_sub = match (k, is_ellipse) {
+            (0, _) => 1,
+            (_, true) => k,
+            (_, false) => k - 1,
+        };
         // Containment: direct side tests on the first sub-arc, then a curve met with odd
         // multiplicity toggles in or out.
         let inside = &mut scratch.inside;
         inside.clear();
-        if let Some(first) = spans.first() {
-            let at = kernel.sample_point(&curve, &first.4);
+        let mut first = (n_sub > 0).then(|| sample(0));
+        if let Some(s) = &first {
+            let at = kernel.sample_point(&curve, s);
             inside.extend(neighbors.iter().copied().filter(|&x| {
                 x < n_ell && kernel.side_at(&at, &self.curves[x].curve) == Side::Inside
             }));
         }
         inside.sort_unstable();
         inside.dedup();
-        self.curves[c].edges.reserve_exact(spans.len());
-        for (idx, (from, to, [start, end], cos_sin, sample)) in spans.drain(..).enumerate() {
+        self.curves[c].edges.reserve_exact(n_sub);
+        for idx in 0..n_sub {
             if idx > 0 {
                 for &(other, m) in &meets[ps[idx].meets.clone()] {
                     if other < n_ell && m % 2 == 1 {
@@ -589,18 +678,10 @@ impl Arrangement {
             let e = self.edges.len();
             let range = self.containment.len()..self.containment.len() + inside.len();
             self.containment.extend_from_slice(inside);
-            self.edges.push(Edge {
-                curve: c,
-                from,
-                to,
-                start,
-                end,
-                cos_sin,
-                inside: range,
-                placement: Placement::Inside,
-                sample,
-            });
+            let s = first.take().unwrap_or_else(|| sample(idx));
+            self.edges.push(sub_arc(idx, s, range));
             self.curves[c].edges.push(e);
+            let (from, to) = (self.edges[e].from, self.edges[e].to);
             if let Some(v) = from {
                 Self::passage(&mut self.vertices[v], c).leaving = Some(e);
             }

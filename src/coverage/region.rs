@@ -324,6 +324,19 @@ impl Region {
             .collect()
     }
 
+    /// Ω translated by −`by`, the same polygon in a frame with origin `by` ([`super::Frame`]);
+    /// the caller has checked that every vertex minus `by` is exact (so the area is the same).
+    pub(crate) fn translated_exactly(&self, by: [f64; 2]) -> Region {
+        Region {
+            vertices: self
+                .vertices
+                .iter()
+                .map(|v| [v[0] - by[0], v[1] - by[1]])
+                .collect(),
+            area: self.area,
+        }
+    }
+
     /// The area |Ω| (a positive normal `f64`, checked by [`Region::new`]).
     pub fn area(&self) -> f64 {
         self.area

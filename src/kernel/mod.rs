@@ -37,9 +37,11 @@ mod fe;
 mod float;
 mod intersect;
 mod orient;
+mod orientation;
 mod param;
 mod polys;
 mod quartic;
+mod refine;
 mod ring;
 mod traits;
 
@@ -50,7 +52,9 @@ pub use intersect::{
     EllipseIntersection, EllipseRelation, IntersectionPoint, Sample, SegmentIntersection, Side,
 };
 pub use orient::orient2d;
+pub use orientation::{Heading, HorizontalTangents};
 pub use param::{Param, angle_to_key, key_to_angle};
+pub use refine::RefinedParam;
 pub use traits::ConicKernel;
 
 use counters::AtomicCounters;
