@@ -184,7 +184,7 @@ pub struct RunRow {
     /// Events located (flow mode): constraints becoming active or inactive, changes of the
     /// partition's combinatorics.
     pub events: usize,
-    /// Recorded instants where H is lower than at the one before (0 in monotone mode).
+    /// Accepted steps where H is lower than at the step before (0 in monotone and flow modes).
     pub h_decreases: usize,
     /// Reversals of the ground velocity between consecutive recorded instants, over the pairs
     /// of consecutive displacements ([`GroundMotion`]).
@@ -213,6 +213,11 @@ pub struct RunSummary {
     /// Flow mode: the tolerances of the error control and the output spacing.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tolerances: Option<Tolerances>,
+    /// Rows of objective.csv where H is lower than on the row before: `h_decreases` in fixed
+    /// and monotone modes; in flow mode, dips of the dense output between accepted steps.
+    pub output_h_decreases: usize,
+    /// The largest such dip of H.
+    pub largest_output_decrease: f64,
     /// The integrator's work over the run.
     pub integrator: Stats,
     /// The agents' ground motion on the recorded instants: reversals and path lengths.
@@ -354,6 +359,8 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
             atol: st.atol,
             output_dt: st.dt,
         }),
+        output_h_decreases: run.output_h_decreases,
+        largest_output_decrease: run.largest_output_decrease,
         integrator: stats,
         ground_motion: motion,
         kernel_counters: run.counters,

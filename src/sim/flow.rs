@@ -163,7 +163,7 @@ impl Integrator<'_> {
     /// nonlinear power method (differences of the field along a direction that converges to
     /// the dominant eigenvector).
     fn estimate_rho(&mut self) {
-        let before = self.field.evaluations + self.field.partitions;
+        let before = self.field.evaluations;
         let x = self.cur.x.clone();
         let scale = norm(&x).max(1.0);
         let eps = 1e-7 * scale;
@@ -267,7 +267,9 @@ impl Integrator<'_> {
                 .find(|&th| !self.violations(&dense(th)).is_empty())?;
         }
         let signature = self.cur.signature.clone();
-        let width = self.event_width() / h;
+        // The bracket and the step to its left end are each at most half the tolerance, so the
+        // step across the event is at most the tolerance long.
+        let width = 0.5 * self.event_width() / h;
         let before = self.field.evaluations + self.field.partitions;
         let (a, b) = bisect(0.0, hi, width, 64, &mut |th| {
             let y = dense(th);
@@ -410,10 +412,12 @@ pub(crate) fn integrate(
             continue;
         }
         refusals = 0;
-        if plan == Plan::Free {
+        // A step to a located event is checked again: its end is the method's, not the dense
+        // output's, and may already be past the event.
+        if !matches!(plan, Plan::Cross { .. }) {
             if let Some((a, b)) = it.locate(&trial, length) {
                 it.stats.shortened_by_event += 1;
-                plan = if a - it.t > it.event_width() {
+                plan = if a - it.t > 0.5 * it.event_width() {
                     Plan::ToEvent { a, b }
                 } else {
                     Plan::Cross { b }
@@ -489,6 +493,8 @@ pub(crate) fn integrate(
         steps: grid,
         accepted,
         h_decreases: 0,
+        output_h_decreases: 0,
+        largest_output_decrease: 0.0,
         stop,
         stats: it.stats,
         counters: it.field.counters(),

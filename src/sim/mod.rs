@@ -206,8 +206,15 @@ pub struct Run {
     /// Every accepted step, the initial instant first (the same as `steps` in fixed and
     /// monotone modes).
     pub accepted: Vec<Step>,
-    /// Recorded instants where H is lower than at the one before.
+    /// Accepted steps where H is lower than at the step before (0 with the default
+    /// acceptance, except in fixed mode).
     pub h_decreases: usize,
+    /// Recorded instants where H is lower than at the one before (in flow mode the output
+    /// grid, whose states come from the dense output between accepted steps, so H there may
+    /// dip below its value at the last accepted step by the interpolation's error).
+    pub output_h_decreases: usize,
+    /// The largest such decrease of H on the recorded instants.
+    pub largest_output_decrease: f64,
     /// Why it stopped.
     pub stop: Stop,
     /// The integrator's work.
@@ -295,10 +302,16 @@ pub fn simulate_with(
         Mode::Flow => flow::integrate(&start, settings, accept, progress),
         Mode::Fixed | Mode::Monotone => stepping::step(&start, settings, accept, progress),
     };
-    run.h_decreases = run
-        .steps
-        .windows(2)
-        .filter(|w| w[1].objective < w[0].objective)
-        .count();
+    let drops = |steps: &[Step]| -> Vec<f64> {
+        steps
+            .windows(2)
+            .map(|w| w[0].objective - w[1].objective)
+            .filter(|&d| d > 0.0)
+            .collect()
+    };
+    run.h_decreases = drops(&run.accepted).len();
+    let output = drops(&run.steps);
+    run.output_h_decreases = output.len();
+    run.largest_output_decrease = output.into_iter().fold(0.0, f64::max);
     run
 }

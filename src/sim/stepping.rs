@@ -103,6 +103,8 @@ pub(crate) fn step(
         accepted: steps.clone(),
         steps,
         h_decreases: 0,
+        output_h_decreases: 0,
+        largest_output_decrease: 0.0,
         stop,
         stats,
         counters: kernel.counters(),
