@@ -1,6 +1,7 @@
 //! `simulate` and `reproduce` through the command line: every file is written and consistent
 //! with the others, the final state loads again, every recorded state keeps the constraints, H
-//! never decreases in monotone mode and fixed mode counts its decreases, the same input gives the
+//! never decreases on accepted steps in flow and monotone modes and fixed mode counts its decreases,
+//! flow mode samples a grid shared by runs at different tolerances, the same input gives the
 //! same bytes, and bad input writes nothing.
 
 use ptzcov::coverage::{AgentState, CameraMode, Swarm};
@@ -173,14 +174,21 @@ fn assert_run(dir: &Path, scenario: &Path, camera: &str, mode: &str) -> Value {
         "camera",
         "covered_fraction",
         "end_time",
+        "evaluations",
+        "events",
         "final_H",
+        "ground_motion",
         "h_decreases",
         "initial_H",
         "inside_region_final",
+        "integrator",
         "kernel_counters",
+        "largest_output_decrease",
         "mode",
+        "output_h_decreases",
         "overlapping_final",
         "rejected_steps",
+        "reversal_fraction",
         "seconds",
         "steps",
         "stop",
@@ -188,14 +196,34 @@ fn assert_run(dir: &Path, scenario: &Path, camera: &str, mode: &str) -> Value {
     if summary.get("case").is_some() {
         expected_keys.insert(1, "case");
     }
+    if mode == "flow" {
+        expected_keys.push("tolerances");
+    }
     assert_eq!(keys(&summary), expected_keys);
     assert_eq!(summary["camera"], camera);
     assert_eq!(summary["mode"], mode);
     assert_eq!(summary["initial_H"].as_f64(), Some(h[0]));
     assert_eq!(summary["final_H"].as_f64(), Some(*h.last().unwrap()));
-    assert_eq!(summary["steps"].as_u64(), Some(rows.len() as u64 - 1));
     assert_eq!(summary["end_time"].as_f64(), Some(rows.last().unwrap()[0]));
-    assert_eq!(summary["h_decreases"].as_u64(), Some(decreases(&h) as u64));
+    let integrator = &summary["integrator"];
+    assert_eq!(summary["steps"], integrator["accepted"]);
+    assert_eq!(summary["evaluations"], integrator["evaluations"]);
+    let output_decreases = Some(decreases(&h) as u64);
+    assert_eq!(summary["output_h_decreases"].as_u64(), output_decreases);
+    if mode == "flow" {
+        // The output grid: multiples of --output-dt, then the end.
+        let dt = summary["tolerances"]["output_dt"].as_f64().unwrap();
+        for (k, r) in rows.iter().enumerate().take(rows.len() - 1) {
+            assert_eq!(r[0], k as f64 * dt);
+        }
+        assert_eq!(summary["h_decreases"].as_u64(), Some(0));
+    } else {
+        assert_eq!(summary["steps"].as_u64(), Some(rows.len() as u64 - 1));
+        assert_eq!(summary["h_decreases"].as_u64(), output_decreases);
+    }
+    let motion = &summary["ground_motion"];
+    assert_eq!(summary["reversal_fraction"], motion["reversal_fraction"]);
+    assert_eq!(motion["path_length"].as_array().unwrap().len(), n);
     let covered = summary["covered_fraction"].as_f64().unwrap();
     assert!(covered > 0.0 && covered <= 1.0);
     if mode == "monotone" {
@@ -219,8 +247,14 @@ fn simulate_writes_every_file_consistently() {
     expected.push("objective.svg");
     expected.sort_unstable();
     assert_eq!(listing(&dir), expected);
-    let summary = assert_run(&dir, &data("case_study_I.json"), "ptz", "monotone");
+    let summary = assert_run(&dir, &data("case_study_I.json"), "ptz", "flow");
     assert!(summary.get("case").is_none());
+    // The default tolerances and output grid: 10⁻⁶ and the scenario's dt.
+    let tolerances = &summary["tolerances"];
+    assert_eq!(keys(tolerances), ["atol", "output_dt", "rtol"]);
+    assert_eq!(tolerances["rtol"].as_f64(), Some(1e-6));
+    assert_eq!(tolerances["atol"].as_f64(), Some(1e-6));
+    assert_eq!(tolerances["output_dt"].as_f64(), Some(0.1));
     let times = csv(&dir.join("trajectory.csv")).1;
     assert!(
         (times.last().unwrap()[0] - 2.0).abs() < 1e-9,
@@ -237,8 +271,50 @@ fn simulate_writes_every_file_consistently() {
 #[test]
 fn case_study_ii_keeps_the_constraints_and_never_decreases_h() {
     let dir = scratch("case_ii");
-    simulate("case_study_II.json", &dir, &["--t-final", "1.5", "--quiet"]);
+    simulate(
+        "case_study_II.json",
+        &dir,
+        &["--t-final", "1.5", "--quiet", "--mode", "monotone"],
+    );
     assert_run(&dir, &data("case_study_II.json"), "ptz", "monotone");
+}
+
+/// `--record steps` adds steps.csv, the integrator's accepted steps; two runs at different
+/// tolerances share the output grid (`--output-dt`), so their rows compare one for one.
+#[test]
+fn flow_records_its_steps_and_samples_a_common_grid() {
+    let (a, b) = (scratch("flow_a"), scratch("flow_b"));
+    let common = ["--t-final", "2", "--output-dt", "0.05", "--record", "steps"];
+    for (dir, tol) in [(&a, "1e-4"), (&b, "1e-7")] {
+        let mut args = common.to_vec();
+        args.extend(["--rtol", tol]);
+        simulate("case_study_I.json", dir, &args);
+    }
+    let summary = assert_run(&a, &data("case_study_I.json"), "ptz", "flow");
+    assert_eq!(summary["tolerances"]["rtol"].as_f64(), Some(1e-4));
+    assert_eq!(summary["tolerances"]["atol"].as_f64(), Some(1e-4));
+    let (ra, rb) = (
+        csv(&a.join("trajectory.csv")).1,
+        csv(&b.join("trajectory.csv")).1,
+    );
+    assert_eq!(ra.len(), 41);
+    assert!(ra.iter().zip(&rb).all(|(x, y)| x[0] == y[0]));
+    // Loose and tight runs agree to about the loose tolerance, and differ.
+    let diff = ra
+        .iter()
+        .zip(&rb)
+        .flat_map(|(x, y)| x[1..].iter().zip(&y[1..]).map(|(p, q)| (p - q).abs()))
+        .fold(0.0, f64::max);
+    assert!(diff > 0.0 && diff < 1e-2, "{diff}");
+    let (header, steps) = csv(&a.join("steps.csv"));
+    assert_eq!(header[..4], ["time", "step_length", "H", "covered_area"]);
+    assert_eq!(steps.len() as u64, summary["steps"].as_u64().unwrap() + 1);
+    assert!(
+        steps
+            .windows(2)
+            .all(|w| w[1][0] > w[0][0] && w[1][2] >= w[0][2])
+    );
+    assert_eq!(steps.last().unwrap()[0], 2.0);
 }
 
 #[test]
@@ -348,12 +424,15 @@ fn reproduce_writes_four_runs_the_figures_and_the_summary() {
                 "case",
                 "covered_fraction",
                 "end_time",
+                "evaluations",
+                "events",
                 "final_H",
                 "h_decreases",
                 "initial_H",
                 "inside_region_final",
                 "mode",
                 "overlapping_final",
+                "reversal_fraction",
                 "seconds",
                 "steps",
                 "stop"
@@ -367,15 +446,18 @@ fn reproduce_writes_four_runs_the_figures_and_the_summary() {
         } else {
             "case_study_II.json"
         });
-        let own = assert_run(&folder, &scenario, camera, "monotone");
+        let own = assert_run(&folder, &scenario, camera, "flow");
         assert_eq!(own["case"], case);
         for key in keys(r) {
             assert_eq!(r[key], own[key], "{case}-{camera}: {key}");
         }
-        // The table's row: case, camera, final H, …, stop.
+        // The table's row: case, camera, final H, …, steps, evaluations, events, …, stop.
         let cells: Vec<&str> = lines[1 + k].split_whitespace().collect();
         assert_eq!(cells[..2], [case, camera]);
-        assert_eq!(cells[6], r["stop"].as_str().unwrap());
+        assert_eq!(cells[5], r["steps"].to_string());
+        assert_eq!(cells[6], r["evaluations"].to_string());
+        assert_eq!(cells[7], r["events"].to_string());
+        assert_eq!(cells[9], r["stop"].as_str().unwrap());
         let final_h: f64 = cells[2].parse().unwrap();
         assert!((final_h - r["final_H"].as_f64().unwrap()).abs() < 1e-6);
     }
@@ -434,6 +516,11 @@ fn bad_input_writes_nothing_and_exits_2() {
         vec!["simulate", good, "--out", out_s, "--t-final=-3"],
         vec!["simulate", good, "--out", out_s, "--t-final", "nan"],
         vec!["simulate", good],
+        vec![
+            "simulate", good, "--out", out_s, "--mode", "monotone", "--rtol", "1e-3",
+        ],
+        vec!["simulate", good, "--out", out_s, "--rtol", "0"],
+        vec!["simulate", good, "--out", out_s, "--output-dt", "1e-12"],
         vec![
             "reproduce",
             "--out",
