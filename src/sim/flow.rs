@@ -351,6 +351,10 @@ pub(crate) fn integrate(
     };
     let (mut plan, mut tries, mut refusals) = (Plan::Free, 0usize, 0u32);
     let (mut last, mut since_rho): (Option<(f64, f64)>, usize) = (None, 0);
+    // Whether the current state ends a step across an event. The field may jump there (at a tie
+    // of quality the gradient is discontinuous), so a difference quotient across it measures
+    // the jump, not the curvature: the spectral radius is estimated one step later instead.
+    let mut at_event = false;
     let stop = loop {
         if it.cur.v.iter().all(|v| v.abs() < settings.tolerance) {
             break Stop::Converged;
@@ -387,7 +391,7 @@ pub(crate) fn integrate(
             it.stats.rejected_error += 1;
             h = length * (0.8 * err.powf(-1.0 / 3.0)).clamp(0.1, 1.0);
             plan = Plan::Free;
-            if since_rho > 0 {
+            if since_rho > 0 && !at_event {
                 it.estimate_rho();
                 since_rho = 0;
             }
@@ -478,7 +482,11 @@ pub(crate) fn integrate(
             Plan::ToEvent { b, .. } => plan = Plan::Cross { b },
             Plan::Cross { .. } => plan = Plan::Free,
         }
-        if since_rho >= RHO_EVERY || changed || !hits.is_empty() {
+        at_event = changed || !hits.is_empty();
+        if at_event {
+            // Due at the next accepted step, away from the event.
+            since_rho = since_rho.max(RHO_EVERY - 1);
+        } else if since_rho >= RHO_EVERY {
             it.estimate_rho();
             since_rho = 0;
         }
