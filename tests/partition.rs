@@ -672,11 +672,10 @@ proptest! {
 }
 
 /// A density keeps seeing the user's coordinates when the partition is computed in a local
-/// frame: a swarm and a Gaussian mixture translated together (exactly, onto the 2⁻²⁰ grid) give
-/// the same masses, H and gradient. Not bit for bit: the density is evaluated at the user point
-/// local + o, rounded at the offset's magnitude. (At UTM-sized offsets the density quadrature
-/// itself does not finish, on main as here: its absolute tolerance of 10⁻¹² is below the rounding
-/// of Φ ≈ base·x ≈ 10⁵ — the quadrature's defect, not the frame's.)
+/// frame: a swarm and a Gaussian mixture translated together (exactly, onto the 2⁻²⁰ grid), up
+/// to UTM-sized and 10⁷ offsets, give the same masses, H and gradient to 1e-12 relative. The
+/// mixture is evaluated through its own translate (`Density::translated`): at the user point
+/// p + o, rounded at the offset's size, H differed by 1.7e-11 at (5e5, 4.2e6).
 #[test]
 fn densities_see_user_coordinates_in_a_translated_frame() {
     use ptzcov::coverage::{GaussianBump, GaussianMixture};
@@ -704,15 +703,16 @@ fn densities_see_user_coordinates_in_a_translated_frame() {
     base.density = mixture([0.0, 0.0]);
     let p = Partition::new(&base, &k);
     let g = gradient(&p, &base);
-    for by in [[4096.0, -1024.0]] {
+    for by in [[4096.0, -1024.0], [5.0e5, 4.2e6], [-1.0e7, 1.0e7]] {
         let mut t = snapped_translate(&s, by);
         t.density = mixture(by);
         let q = Partition::new(&t, &k);
         assert_ne!(q.frame.origin(), [0.0, 0.0]);
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
-        assert!(rel(q.objective(), p.objective()) < 1e-9, "{by:?}");
+        let r = rel(q.objective(), p.objective());
+        assert!(r < 1e-12, "{by:?}: {r}");
         for (a, b) in q.cell_mass.iter().zip(&p.cell_mass) {
-            assert!((a - b).abs() < 1e-9 * p.objective(), "{by:?}: {a} vs {b}");
+            assert!((a - b).abs() < 1e-12 * p.objective(), "{by:?}: {a} vs {b}");
         }
         let gmax = g
             .iter()
@@ -721,7 +721,7 @@ fn densities_see_user_coordinates_in_a_translated_frame() {
         for (a, b) in gradient(&q, &t).iter().zip(&g) {
             for i in 0..6 {
                 assert!(
-                    (a.value[i] - b.value[i]).abs() < 1e-8 * gmax,
+                    (a.value[i] - b.value[i]).abs() < 1e-12 * gmax,
                     "{by:?}: {a:?} vs {b:?}"
                 );
             }

@@ -35,6 +35,14 @@ pub trait Density: Send + Sync {
     fn bumps(&self) -> &[GaussianBump] {
         &[]
     }
+    /// This density seen from a frame with origin `o`, ψ(p) = φ(p + o), computed without forming
+    /// p + o (whose rounding at the size of `o` would cost digits at georeferenced coordinates),
+    /// with its own x-antiderivative about the new origin. `None` (the default) when the density
+    /// cannot: it is then evaluated at the user point p + o.
+    fn translated(&self, o: [f64; 2]) -> Option<Box<dyn Density>> {
+        let _ = o;
+        None
+    }
 }
 
 /// φ ≡ 1, the paper's choice.
@@ -50,6 +58,9 @@ impl Density for Uniform {
     }
     fn constant(&self) -> Option<f64> {
         Some(1.0)
+    }
+    fn translated(&self, _o: [f64; 2]) -> Option<Box<dyn Density>> {
+        Some(Box::new(Uniform))
     }
 }
 
@@ -200,5 +211,24 @@ impl Density for GaussianMixture {
 
     fn bumps(&self) -> &[GaussianBump] {
         &self.bumps
+    }
+
+    /// The means shifted by −o: exact whenever μ − o is a double (the frame's origin is chosen
+    /// so region vertices shift exactly; means near them shift exactly too), else rounded once,
+    /// a move of the mean by half an ulp of μ − o. Φ's floor term becomes base·(x − oₓ), which
+    /// differs from the user's Φ by a constant: Green's theorem is blind to it.
+    fn translated(&self, o: [f64; 2]) -> Option<Box<dyn Density>> {
+        let bumps = self
+            .bumps
+            .iter()
+            .map(|g| GaussianBump {
+                mean: [g.mean[0] - o[0], g.mean[1] - o[1]],
+                ..*g
+            })
+            .collect();
+        Some(Box::new(GaussianMixture {
+            base: self.base,
+            bumps,
+        }))
     }
 }

@@ -75,28 +75,66 @@ impl Frame {
         [p[0] + self.origin[0], p[1] + self.origin[1]]
     }
 
-    /// `density` as a function of local points: it is evaluated at the user point.
+    /// `density` as a function of local points: its own [`Density::translated`] when it has
+    /// one, else evaluated at the user point.
     pub fn density<'a>(&self, density: &'a dyn Density) -> FrameDensity<'a> {
-        let bumps = density
-            .bumps()
-            .iter()
-            .map(|g| GaussianBump {
-                mean: self.to_local(g.mean),
-                ..*g
-            })
-            .collect();
-        FrameDensity {
-            frame: *self,
-            density,
-            bumps,
+        if self.origin == [0.0, 0.0] {
+            return FrameDensity::User(density);
+        }
+        match density.translated(self.origin) {
+            Some(local) => FrameDensity::Local(local),
+            None => FrameDensity::Shifted(Shifted::new(*self, density)),
         }
     }
 }
 
-/// A user density seen from a [`Frame`]: φ_local(p) = φ(p + o), and Φ_local(p) = Φ(p + o) is an
-/// x-antiderivative of it.
-#[derive(Clone)]
-pub struct FrameDensity<'a> {
+/// A user density seen from a [`Frame`]: φ_local(p) = φ(p + o), with an x-antiderivative.
+pub enum FrameDensity<'a> {
+    /// The frame is the user's.
+    User(&'a dyn Density),
+    /// The density's own translate ([`Density::translated`]).
+    Local(Box<dyn Density>),
+    /// Evaluated at the user point p + o.
+    Shifted(Shifted<'a>),
+}
+
+impl FrameDensity<'_> {
+    fn get(&self) -> &dyn Density {
+        match self {
+            FrameDensity::User(d) => *d,
+            FrameDensity::Local(d) => &**d,
+            FrameDensity::Shifted(d) => d,
+        }
+    }
+}
+
+impl Density for FrameDensity<'_> {
+    fn value(&self, q: [f64; 2]) -> f64 {
+        self.get().value(q)
+    }
+    fn x_antiderivative(&self, q: [f64; 2]) -> f64 {
+        self.get().x_antiderivative(q)
+    }
+    fn constant(&self) -> Option<f64> {
+        self.get().constant()
+    }
+    fn scale(&self) -> f64 {
+        self.get().scale()
+    }
+    fn scaled_value(&self, q: [f64; 2]) -> f64 {
+        self.get().scaled_value(q)
+    }
+    fn scaled_x_antiderivative(&self, q: [f64; 2]) -> f64 {
+        self.get().scaled_x_antiderivative(q)
+    }
+    fn bumps(&self) -> &[GaussianBump] {
+        self.get().bumps()
+    }
+}
+
+/// A density without a translate, evaluated at the user point p + o: Φ(p + o) is rounded at
+/// the size of o, which costs digits when o is large against the cells.
+pub struct Shifted<'a> {
     frame: Frame,
     density: &'a dyn Density,
     /// The density's Gaussian features in local coordinates, where the quadrature places its
@@ -104,7 +142,25 @@ pub struct FrameDensity<'a> {
     bumps: Vec<GaussianBump>,
 }
 
-impl Density for FrameDensity<'_> {
+impl<'a> Shifted<'a> {
+    fn new(frame: Frame, density: &'a dyn Density) -> Self {
+        let bumps = density
+            .bumps()
+            .iter()
+            .map(|g| GaussianBump {
+                mean: frame.to_local(g.mean),
+                ..*g
+            })
+            .collect();
+        Shifted {
+            frame,
+            density,
+            bumps,
+        }
+    }
+}
+
+impl Density for Shifted<'_> {
     fn value(&self, q: [f64; 2]) -> f64 {
         self.density.value(self.frame.to_user(q))
     }

@@ -19,7 +19,7 @@ pub mod swarm;
 
 pub use camera::{AgentLimits, AgentState, BoundaryVelocity, CameraMode, Footprint, STATE_NAMES};
 pub use density::{Density, GaussianBump, GaussianMixture, Uniform};
-pub use frame::{Frame, FrameDensity};
+pub use frame::{Frame, FrameDensity, Shifted};
 pub use gradient::{AgentGradient, gradient, neighbors};
 pub use loops::Loop;
 pub use partition::{CommonRegion, Label, Partition};
