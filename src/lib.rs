@@ -27,7 +27,7 @@
 //! | [`coverage::check`] | finite differences of the exact H with Richardson extrapolation, aware of contact events within the stencil | — |
 //! | [`coverage::local`] | each agent's own computation from its neighbours N_i | eq. (17), remarks |
 //! | [`coverage::baseline`] | the reference code's method: polygons and polygon clipping | — |
-//! | [`sim`] | the simulator: u = K·∇H with the constraints kept, fixed or monotone steps | eqs. (7)–(11), (18)–(22) |
+//! | [`sim`] | the simulator: the projected flow Ẋ = Π(K·∇H) integrated adaptively (Runge–Kutta–Chebyshev, events located, H safeguarded), or fixed or monotone explicit steps | eqs. (7)–(11), (18)–(22) |
 //! | [`plot`], [`plot::partition`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t) | Figs. 2–5 |
 //! | [`io`], [`io::output`] | scenario and ellipse-list files, a run's files, outputs written all or nothing | — |
 //! | [`cli`] | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |

@@ -19,8 +19,14 @@ use std::fmt::Write;
 /// assert_eq!(csv, "time,x0,y0,z0,theta0,h0,delta0\n0,1,0.5,1.2,0,-0.1,0.3\n");
 /// ```
 pub fn trajectory_csv(steps: &[Step]) -> String {
+    with_states(steps, "time", |s| vec![s.time])
+}
+
+/// A CSV file of `steps`: the columns `head`, then every agent's state; each row the values
+/// `lead` gives for its step, then the states.
+fn with_states(steps: &[Step], head: &str, lead: impl Fn(&Step) -> Vec<f64>) -> String {
     let agents = steps.first().map_or(0, |s| s.states.len());
-    let mut out = String::from("time");
+    let mut out = String::from(head);
     for i in 0..agents {
         for name in STATE_NAMES {
             let _ = write!(out, ",{name}{i}");
@@ -28,11 +34,10 @@ pub fn trajectory_csv(steps: &[Step]) -> String {
     }
     out.push('\n');
     for step in steps {
-        let _ = write!(out, "{}", step.time);
-        for s in &step.states {
-            for v in s.to_array() {
-                let _ = write!(out, ",{v}");
-            }
+        let values = lead(step);
+        let states = step.states.iter().flat_map(|s| s.to_array());
+        for (k, v) in values.into_iter().chain(states).enumerate() {
+            let _ = write!(out, "{}{v}", if k == 0 { "" } else { "," });
         }
         out.push('\n');
     }
@@ -51,28 +56,9 @@ pub fn trajectory_csv(steps: &[Step]) -> String {
 /// assert_eq!(csv.lines().nth(1), Some("0.25,0.25,0.2,0.4,1,0.5,1.2,0,-0.1,0.3"));
 /// ```
 pub fn steps_csv(steps: &[Step]) -> String {
-    let agents = steps.first().map_or(0, |s| s.states.len());
-    let mut out = String::from("time,step_length,H,covered_area");
-    for i in 0..agents {
-        for name in STATE_NAMES {
-            let _ = write!(out, ",{name}{i}");
-        }
-    }
-    out.push('\n');
-    for step in steps {
-        let _ = write!(
-            out,
-            "{},{},{},{}",
-            step.time, step.step_length, step.objective, step.covered_area
-        );
-        for s in &step.states {
-            for v in s.to_array() {
-                let _ = write!(out, ",{v}");
-            }
-        }
-        out.push('\n');
-    }
-    out
+    with_states(steps, "time,step_length,H,covered_area", |s| {
+        vec![s.time, s.step_length, s.objective, s.covered_area]
+    })
 }
 
 /// `time,H,covered_area,step_length`: one row per recorded step.

@@ -10,7 +10,7 @@ use super::events::bisect;
 use super::field::{Eval, Field};
 use super::rkc::{self, Coefficients};
 use super::{Acceptance, Proposal, Run, Settings, Stats, Step, Stop};
-use crate::coverage::{AgentState, Swarm};
+use crate::coverage::{Agent, AgentState, Swarm};
 
 /// Accepted steps between two estimates of the spectral radius (RKC's choice).
 const RHO_EVERY: usize = 25;
@@ -57,43 +57,36 @@ fn norm(v: &[f64]) -> f64 {
 }
 
 impl Integrator<'_> {
+    /// Every agent with its number and its six components of `x`.
+    fn agents<'x>(
+        &self,
+        x: &'x [f64],
+    ) -> impl Iterator<Item = (usize, &Agent, &'x [f64])> + use<'_, 'x> {
+        let agents = self.field.swarm().agents.iter();
+        agents
+            .zip(x.chunks_exact(6))
+            .enumerate()
+            .map(|(i, (a, xi))| (i, a, xi))
+    }
+
     /// The constraints that `x` violates among those not active, for the components that move.
     fn violations(&self, x: &[f64]) -> Vec<Active> {
         let c = self.field.constraints();
-        let mut out = Vec::new();
-        for (i, (a, xi)) in self
-            .field
-            .swarm()
-            .agents
-            .iter()
-            .zip(x.chunks_exact(6))
-            .enumerate()
-        {
-            for v in c.violated(i, a, xi) {
-                let moving = match v.1 {
-                    Limit::Low(k) | Limit::High(k) => self.field.moves(k),
-                    Limit::Edge(_) => self.field.moves(0),
-                };
-                if moving && !self.active.contains(&v) {
-                    out.push(v);
-                }
-            }
-        }
-        out
+        let moving = |v: &Active| match v.1 {
+            Limit::Low(k) | Limit::High(k) => self.field.moves(k),
+            Limit::Edge(_) => self.field.moves(0),
+        };
+        self.agents(x)
+            .flat_map(|(i, a, xi)| c.violated(i, a, xi))
+            .filter(|v| moving(v) && !self.active.contains(v))
+            .collect()
     }
 
     /// The constraints that `x` lies on exactly, for the components that move.
     fn touching(&self, x: &[f64]) -> Vec<Active> {
         let c = self.field.constraints();
         let mut out = Vec::new();
-        for (i, (a, xi)) in self
-            .field
-            .swarm()
-            .agents
-            .iter()
-            .zip(x.chunks_exact(6))
-            .enumerate()
-        {
+        for (i, a, xi) in self.agents(x) {
             for k in BOXED.into_iter().filter(|&k| self.field.moves(k)) {
                 let [lo, hi] = range(a, k);
                 if xi[k] == lo {
