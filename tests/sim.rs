@@ -1,5 +1,6 @@
 //! The simulator: monotone mode never decreases H, constraints hold at every recorded step,
-//! fixed mode counts its decreases honestly, and the paper's PTZ-versus-downward claim.
+//! fixed mode counts its decreases honestly, and the paper's PTZ-versus-downward claim (flow
+//! mode's own tests are in tests/flow.rs).
 
 mod common;
 
@@ -185,17 +186,22 @@ fn projection_lands_inside_omega() {
 
 /// The paper's claim: pan-tilt-zoom cameras end with a higher H than downward-facing ones from
 /// the same initial positions, in both case studies (with the shipped scenarios' settings, run
-/// to convergence).
+/// to convergence in flow mode, as `reproduce` does).
 #[test]
 fn ptz_beats_downward_in_both_case_studies() {
     for path in ["data/case_study_I.json", "data/case_study_II.json"] {
         let sc = ptzcov::io::load_scenario(std::path::Path::new(path)).unwrap();
-        let st = Settings::from_scenario(&sc.simulation, Mode::Monotone);
+        let st = Settings::from_scenario(&sc.simulation, Mode::Flow);
         let final_h = |camera| {
             let mut s = sc.swarm.clone();
             s.camera = camera;
             let run = simulate(&s, &st, &mut |_| {});
-            assert_monotone(&run);
+            assert_eq!(run.h_decreases, 0);
+            assert!(
+                run.accepted
+                    .windows(2)
+                    .all(|w| w[1].objective >= w[0].objective)
+            );
             // The shipped final times reach convergence (what `reproduce` reports).
             assert_eq!(run.stop, Stop::Converged, "{path}");
             run.steps.last().unwrap().objective

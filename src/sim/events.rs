@@ -11,6 +11,20 @@ use crate::coverage::{Label, Partition};
 /// The combinatorial structure of a partition: the contacts between curves (by agent or edge of
 /// Ω, with multiplicity) and, for every sub-arc, its curve, its placement and the labels on its
 /// two sides; each sorted, so the numbering of vertices and sub-arcs does not matter.
+///
+/// ```
+/// use ptzcov::coverage::Partition;
+/// use ptzcov::kernel::Kernel;
+/// use ptzcov::sim::events::Signature;
+/// let mut s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_I.json")).unwrap().swarm;
+/// let of = |s: &ptzcov::coverage::Swarm| Signature::of(&Partition::new(s, &Kernel::new()));
+/// let before = of(&s);
+/// // A small move changes no contact and no label; moving agent 1 onto agent 0 does.
+/// s.agents[0].state.x += 1e-3;
+/// assert_eq!(of(&s), before);
+/// (s.agents[1].state.x, s.agents[1].state.y) = (s.agents[0].state.x + 0.05, s.agents[0].state.y);
+/// assert_ne!(of(&s), before);
+/// ```
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Signature {
     contacts: Vec<(u32, u32, u8)>,

@@ -361,7 +361,7 @@ fn flag_errors_are_one_line_naming_the_flag_and_the_problem() {
         ),
         (
             &["simulate", g, "--out", "o", "--mode", "bad"],
-            "invalid value 'bad' for '--mode <MODE>' [possible values: fixed, monotone]",
+            "invalid value 'bad' for '--mode <MODE>' [possible values: flow, fixed, monotone]",
         ),
         (&["frob"], "unrecognized subcommand 'frob'"),
         (
