@@ -31,6 +31,7 @@
 //! | [`plot`], [`plot::partition`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t) | Figs. 2–5 |
 //! | [`io`], [`io::output`] | scenario and ellipse-list files, a run's files, outputs written all or nothing | — |
 //! | [`cli`] | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
+//! | [`certify`] | certified enclosures `[lo, hi]` of the exact H, areas and gradient (φ constant), in interval arithmetic generic over [`certify::Arith`] (binary64 balls and intervals, `rug` rationals); certified step comparisons and ascent directions (proofs/enclosures.md) | eqs. (12)–(22) |
 //! | [`benchmark`], [`workload`] | quick timings and the seeded benchmark workloads | — |
 //!
 //! ## Equation numbers

@@ -169,7 +169,13 @@ pub fn edge_ends<A: Arith>(p: &Partition, counters: &ParamCounters) -> Vec<EdgeE
         p,
         |param, guess| tighten(param, guess, counters),
         |&(a, b)| {
-            let phi = angle_of_key::<A>(a).hull(&angle_of_key::<A>(b));
+            // φ is increasing with dφ/dκ ∈ [1, 2]: φ([a, b]) ⊆ φ(a) + [0, 2(b − a)].
+            let phi = angle_of_key::<A>(a);
+            let phi = if a == b {
+                phi
+            } else {
+                phi.add(&A::between(0.0, (2.0 * (b - a)).next_up()))
+            };
             (phi, unit_of_keys(a, b))
         },
         |&(a, b), seg| segment_point(seg, &A::between(a, b)),

@@ -38,10 +38,12 @@ fn down(x: f64) -> f64 {
 /// range (where half of it would round to 0).
 fn ulp(v: f64) -> f64 {
     let a = v.abs();
-    if a >= 2.0 * f64::MIN_POSITIVE {
+    if a >= 1e-290 {
         0.5 * (a.next_up() - a)
     } else {
-        f64::from_bits(1)
+        // Below the normal range the error is at most 2⁻¹⁰⁷⁵; RADIUS_FLOOR bounds it and keeps
+        // subnormals out of the radius arithmetic.
+        RADIUS_FLOOR
     }
 }
 
@@ -71,13 +73,27 @@ fn mul_up(a: f64, b: f64) -> f64 {
     up(a * b)
 }
 
+/// Radii are kept at or above this (when not 0): subnormal radii (and products of two tiny
+/// radii) would make every later operation take the processor's slow path, and a radius of
+/// 10⁻¹⁵⁰ loses nothing at the scales the model is evaluated at (features of 10⁻¹³⁵ and below
+/// get loose, still sound, balls).
+const RADIUS_FLOOR: f64 = 1e-150;
+
 impl Ball {
     fn of(v: f64, r: f64) -> Ball {
         if v.is_finite() && r.is_finite() {
-            Ball { v, r }
+            Ball {
+                v,
+                r: if r > 0.0 { r.max(RADIUS_FLOOR) } else { r },
+            }
         } else {
             ENTIRE
         }
+    }
+
+    /// Whether this is exactly 0.
+    fn is_zero(&self) -> bool {
+        self.v == 0.0 && self.r == 0.0
     }
 }
 
@@ -116,6 +132,9 @@ impl Arith for Ball {
         Ball::of(v, add_up(add_up(self.r, o.r), e))
     }
     fn mul(&self, o: &Self) -> Self {
+        if self.is_zero() || o.is_zero() {
+            return Ball::exact(0.0);
+        }
         // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v).
         let v = self.v * o.v;
         let r = add_up(

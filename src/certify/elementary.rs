@@ -4,7 +4,7 @@
 //! property carries over (proofs/enclosures.md §2).
 
 use super::big::Big;
-use super::interval::Arith;
+use super::interval::{Arith, Iv};
 use rug::Rational;
 use std::collections::BTreeMap;
 use std::sync::Mutex;
@@ -19,29 +19,42 @@ fn atan_series<A: Arith>(y: &A) -> A {
         return y.clone();
     }
     let target = A::precision() * rho / 16.0;
-    let mut n = 1usize;
-    while rho.powi(2 * n as i32 + 1) / (2 * n + 1) as f64 > target {
-        n += 1;
-    }
-    // Remainder bound, rounded up: ρ^{2n+1}/(2n+1) computed in interval arithmetic.
-    let r = {
-        let p = A::exact(rho);
-        let mut pow = p.clone();
-        for _ in 0..2 * n {
-            pow = pow.mul(&p);
+    // The remainder bound ρ^{2n+1}/(2n+1), each product and the quotient rounded up.
+    let (mut n, mut pow) = (1usize, (rho * rho).next_up() * rho);
+    loop {
+        let r = (pow.next_up() / (2 * n + 1) as f64).next_up();
+        if r <= target {
+            break;
         }
-        pow.div(&A::exact((2 * n + 1) as f64)).hi()
-    };
+        n += 1;
+        pow = ((pow * rho).next_up() * rho).next_up();
+    }
+    let r = (pow.next_up() / (2 * n + 1) as f64).next_up();
     let y2 = y.square();
-    let coef = |k: usize| {
-        let c = A::exact(1.0).div(&A::exact((2 * k + 1) as f64));
-        if k % 2 == 0 { c } else { c.neg() }
-    };
-    let mut acc = coef(n - 1);
+    let mut acc = reciprocal_odd::<A>(n - 1);
     for k in (0..n - 1).rev() {
-        acc = coef(k).add(&y2.mul(&acc));
+        acc = reciprocal_odd::<A>(k).add(&y2.mul(&acc));
     }
     y.mul(&acc).widen(r)
+}
+
+/// (−1)^k/(2k + 1), from a table of binary64 enclosures at binary64 precision.
+fn reciprocal_odd<A: Arith>(k: usize) -> A {
+    static TABLE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+    let c = if A::precision() >= 1e-17 && k < 64 {
+        let (lo, hi) = TABLE.get_or_init(|| {
+            (0..64)
+                .map(|k| {
+                    let c = Iv::exact(1.0).div(&Iv::exact((2 * k + 1) as f64));
+                    (c.lo(), c.hi())
+                })
+                .collect()
+        })[k];
+        A::between(lo, hi)
+    } else {
+        A::exact(1.0).div(&A::exact((2 * k + 1) as f64))
+    };
+    if k % 2 == 0 { c } else { c.neg() }
 }
 
 /// atan x for any real interval x.
@@ -135,24 +148,23 @@ pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
         t.hi()
     };
     let r2 = r.square();
+    // 1/j! for j < m, each from the previous by one division.
+    let mut inv_fact = vec![A::exact(1.0)];
+    for j in 1..m {
+        let next = inv_fact[j - 1].div(&A::exact(j as f64));
+        inv_fact.push(next);
+    }
     // cos r = Σ (−1)^i r^{2i}/(2i)!, sin r = r Σ (−1)^i r^{2i}/(2i+1)!: Horner in r² from the
     // highest even (odd) power below m.
     let horner = |first: usize| {
-        let mut top = first;
-        while top + 2 < m {
-            top += 2;
-        }
         let mut acc = A::exact(0.0);
-        let mut j = top;
+        let mut j = first;
+        while j + 2 < m {
+            j += 2;
+        }
         loop {
-            // acc = 1/j!·(±1) + r²·acc, with 1/j! = Π 1/i.
-            let mut c = A::exact(1.0);
-            for i in 2..=j {
-                c = c.div(&A::exact(i as f64));
-            }
-            if (j / 2) % 2 == 1 {
-                c = c.neg();
-            }
+            let c = &inv_fact[j];
+            let c = if (j / 2) % 2 == 1 { c.neg() } else { c.clone() };
             acc = c.add(&r2.mul(&acc));
             if j < 2 {
                 break;

@@ -172,7 +172,11 @@ pub fn tighten(p: &Param, guess: f64, counters: &ParamCounters) -> (f64, f64) {
             && sa != sb
         {
             counters.sign.fetch_add(1, Ordering::Relaxed);
-            return bisect(a, b, sa, sign);
+            return if b - a <= 16.0 * f64::EPSILON {
+                (a, b)
+            } else {
+                bisect(a, b, sa, sign)
+            };
         }
         if a == lo && b == hi {
             break;
