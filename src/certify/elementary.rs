@@ -23,7 +23,8 @@ fn atan_series<A: Arith>(y: &A) -> A {
     let (mut n, mut pow) = (1usize, (rho * rho).next_up() * rho);
     loop {
         let r = (pow.next_up() / (2 * n + 1) as f64).next_up();
-        if r <= target {
+        // Below the normal range the bound is negligible (and would not shrink further).
+        if r <= target || pow < f64::MIN_POSITIVE {
             break;
         }
         n += 1;
