@@ -1,8 +1,10 @@
 //! Drawings of a swarm in the paper's style (section V): Ω in black, the boundaries of the
 //! guaranteed sensed regions dashed red, the agents' ground positions as black dots; and, in
 //! [`partition`], the cells and common regions drawn exactly from their boundary loops; in
-//! [`chart`], line charts such as H(t).
+//! [`arcs`], those loops as exact arc records for other drawing back ends; in [`chart`], line
+//! charts such as H(t).
 
+pub mod arcs;
 pub mod chart;
 pub mod partition;
 pub mod svg;

@@ -2,8 +2,8 @@
 //! of its boundary loops, elliptic arcs as SVG `A` commands and pieces of ∂Ω as `L` commands,
 //! with the arrangement's vertices as their end points.
 
+use super::arcs::ends;
 use super::{PathCmd, PlotError, Style, SvgCanvas, WIDTH_PX, draw_model};
-use crate::arrangement::HalfEdge;
 use crate::coverage::{Label, Loop, Partition, Swarm};
 use crate::kernel::{Curve, Ellipse};
 use std::f64::consts::PI;
@@ -32,12 +32,8 @@ pub const FULL_TURN_MARGIN: f64 = 1e-2;
 /// assert!((angle - (t + std::f64::consts::FRAC_PI_2)).abs() < 1e-15);
 /// ```
 pub fn semi_axes(m: [[f64; 2]; 2]) -> ([f64; 2], f64) {
-    // M = R(α)·diag(σ₁, σ₂)·R(β) with σ₁,₂ = Q ± R, α = (atan2(H, E) + atan2(G, F))/2.
-    let [[a, b], [c, d]] = m;
-    let (e, f, g, h) = ((a + d) / 2.0, (a - d) / 2.0, (c + b) / 2.0, (c - b) / 2.0);
-    let (q, r) = (e.hypot(h), f.hypot(g));
-    let angle = ((h.atan2(e) + g.atan2(f)) / 2.0).rem_euclid(PI);
-    ([q + r, q - r], angle)
+    let (axes, angle, _) = super::arcs::principal(m);
+    (axes, angle)
 }
 
 /// The SVG commands drawing ellipse `e` from parameter `from` to parameter `to` (either way:
@@ -69,27 +65,6 @@ pub fn arc(e: &Ellipse, from: f64, to: f64, end: [f64; 2]) -> Vec<PathCmd> {
     } else {
         vec![piece(span > PI, end)]
     }
-}
-
-/// The parameters and points (in user coordinates) where half-edge `h` starts and ends, in its
-/// direction: the arrangement's vertices, or the curve's own points for a closed curve that
-/// meets nothing.
-fn ends(p: &Partition, h: HalfEdge) -> [(f64, [f64; 2]); 2] {
-    let arr = &p.arrangement;
-    let ed = &arr.edges[h.edge];
-    let curve = arr.curves[ed.curve].curve;
-    let at = |v: Option<usize>, t: f64| {
-        let local = match v {
-            Some(v) => p.vertex_offset(v, [0.0, 0.0]),
-            None => match curve {
-                Curve::Ellipse(e) => e.point(t),
-                Curve::Segment(s) => s.point(t),
-            },
-        };
-        (t, p.frame.to_user(local))
-    };
-    let (a, b) = (at(ed.from, ed.start), at(ed.to, ed.end));
-    if h.forward { [a, b] } else { [b, a] }
 }
 
 /// One boundary loop as a closed subpath, in user coordinates.
