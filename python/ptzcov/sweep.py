@@ -87,7 +87,9 @@ def sweep(
 ) -> Any:
     """Maps ``fn`` over ``scenarios`` and returns one row per scenario, in order.
 
-    ``scenarios``: :class:`ptzcov.Scenario` objects, scenario dicts or paths of scenario files.
+    ``scenarios``: :class:`ptzcov.Scenario` objects, scenario dicts or paths of scenario files
+    (made absolute against the current directory and read by the workers: on a cluster without
+    a shared file system, pass loaded scenarios).
     ``fn``: ``"evaluate"`` (H, the areas, counts of agents, common regions, empty cells and
     kinks), ``"check_gradient"`` (components, failures, events, largest relative error, the
     failed components), ``"simulate"`` (the run's summary) or any picklable callable taking a
@@ -105,7 +107,9 @@ def sweep(
     func = _NAMED[fn] if isinstance(fn, str) else fn
     if options:
         func = functools.partial(func, **options)
-    items = list(scenarios)
+    # Paths are resolved here, against the caller's working directory.
+    items = [s if isinstance(s, (ptzcov.Scenario, dict)) else os.path.abspath(os.fspath(s))
+             for s in scenarios]
     indices = range(len(items))
     if client is not None:
         futures = client.map(_task, indices, items, fn=func, pure=False)
