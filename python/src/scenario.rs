@@ -60,7 +60,8 @@ impl Scenario {
 
     /// The scenario as a dict shaped like its file (what `from_dict` takes back).
     fn to_dict<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyAny>> {
-        py.import("json")?.call_method1("loads", (self.to_json(py)?,))
+        py.import("json")?
+            .call_method1("loads", (self.to_json(py)?,))
     }
 
     /// The scenario as the JSON text of its file.
@@ -76,9 +77,7 @@ impl Scenario {
 
     /// Pickling (for process pools and Dask): rebuilt from its JSON.
     fn __reduce__<'py>(&self, py: Python<'py>) -> PyResult<Bound<'py, PyTuple>> {
-        let rebuild = py
-            .import("ptzcov._native")?
-            .getattr("scenario_from_json")?;
+        let rebuild = py.import("ptzcov._native")?.getattr("scenario_from_json")?;
         (rebuild, (self.to_json(py)?,)).into_pyobject(py)
     }
 

@@ -24,9 +24,7 @@ pub fn simulate_files(
         other => {
             return Err(scenario_error(
                 py,
-                vec![format!(
-                    "mode: `{other}` is not one of `fixed`, `monotone`"
-                )],
+                vec![format!("mode: `{other}` is not one of `fixed`, `monotone`")],
             ));
         }
     };
@@ -42,10 +40,8 @@ pub fn simulate_files(
         quiet: true,
     };
     let job = Job::new(None, scenario.inner.clone(), &options).map_err(|f| failure(py, f))?;
-    let outcome = detached(py, || {
-        job::execute(&job, &indicatif::ProgressBar::hidden())
-    })?
-    .map_err(|f| failure(py, f))?;
+    let outcome = detached(py, || job::execute(&job, &indicatif::ProgressBar::hidden()))?
+        .map_err(|f| failure(py, f))?;
     Ok(outcome
         .files
         .into_iter()

@@ -237,7 +237,14 @@ mod tests {
             r: 0.05,
         };
         let at = |x, y, theta| Agent {
-            state: AgentState { x, y, z: 1.2, theta, h: 0.3, delta: 0.5 },
+            state: AgentState {
+                x,
+                y,
+                z: 1.2,
+                theta,
+                h: 0.3,
+                delta: 0.5,
+            },
             limits,
         };
         let agents = vec![at(1.4, 1.5, 0.3), at(2.0, 1.8, 2.0), at(2.9, 2.9, -1.0)];
@@ -258,6 +265,11 @@ mod tests {
             }
         }
         assert!(b.cells.iter().all(|c| !c.is_empty()) && arcs > 6, "{b:?}");
-        assert!(b.cells[2].iter().flat_map(|l| &l.arcs).any(|a| a.kind == ArcKind::Segment));
+        assert!(
+            b.cells[2]
+                .iter()
+                .flat_map(|l| &l.arcs)
+                .any(|a| a.kind == ArcKind::Segment)
+        );
     }
 }
