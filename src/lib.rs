@@ -28,7 +28,7 @@
 //! | [`coverage::local`] | each agent's own computation from its neighbours N_i | eq. (17), remarks |
 //! | [`coverage::baseline`] | the reference code's method: polygons and polygon clipping | — |
 //! | [`sim`] | the simulator: u = K·∇H with the constraints kept, fixed or monotone steps | eqs. (7)–(11), (18)–(22) |
-//! | [`plot`], [`plot::partition`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t) | Figs. 2–5 |
+//! | [`plot`], [`plot::partition`], [`plot::arcs`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t); the regions' boundaries as exact arc records for other back ends (the Python bindings in `python/`) | Figs. 2–5 |
 //! | [`io`], [`io::output`] | scenario and ellipse-list files, a run's files, outputs written all or nothing | — |
 //! | [`cli`] | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
 //! | [`benchmark`], [`workload`] | quick timings and the seeded benchmark workloads | — |
