@@ -140,6 +140,23 @@ class Evaluation:
     scenario: Scenario
     report: dict
     _boundaries: dict = field(default_factory=dict, repr=False)
+    H: float = field(init=False)
+    areas: dict = field(init=False, repr=False)
+    qualities: np.ndarray = field(init=False, repr=False)
+    axes: np.ndarray = field(init=False, repr=False)
+    centres: np.ndarray = field(init=False, repr=False)
+    guaranteed_axes: np.ndarray = field(init=False, repr=False)
+    cell_areas: np.ndarray = field(init=False, repr=False)
+    cell_pieces: np.ndarray = field(init=False, repr=False)
+    cell_masses: np.ndarray | None = field(init=False, repr=False)
+    gradient: np.ndarray = field(init=False, repr=False)
+    gradient_right: np.ndarray = field(init=False, repr=False)
+    gradient_left: np.ndarray = field(init=False, repr=False)
+    kinks: np.ndarray = field(init=False, repr=False)
+    neighbors: list = field(init=False, repr=False)
+    shares: np.ndarray = field(init=False, repr=False)
+    common_regions: list = field(init=False, repr=False)
+    arrangement: dict = field(init=False, repr=False)
 
     def __post_init__(self) -> None:
         r, agents = self.report, self.report["agents"]
@@ -244,13 +261,15 @@ def simulate(scenario: Scenario, mode: str = "monotone", t_final: float | None =
     """
     files = _native.simulate_files(scenario, mode, t_final)
     traj = json.loads(files["trajectory.json"])
+    time = np.array(traj["time"], dtype=np.float64)
     states = np.array([[a[k] for k in STATE_NAMES] for a in traj["agents"]], dtype=np.float64)
+    states = states.reshape(len(traj["agents"]), 6, len(time)).transpose(2, 0, 1)
     rows = [line.split(",") for line in files["objective.csv"].splitlines()[1:]]
     obj = np.array(rows, dtype=np.float64).reshape(-1, 4)
     return Simulation(
         summary=json.loads(files["summary.json"]),
-        time=np.array(traj["time"], dtype=np.float64),
-        states=states.reshape(len(traj["agents"]), 6, -1).transpose(2, 0, 1),
+        time=time,
+        states=states,
         H=obj[:, 1],
         covered_area=obj[:, 2],
         step_length=obj[:, 3],

@@ -29,8 +29,10 @@ pub fn load_scenario(py: Python<'_>, path: PathBuf) -> PyResult<Scenario> {
 /// Parses and validates a scenario from the JSON text of a scenario file.
 #[pyfunction]
 pub fn scenario_from_json(py: Python<'_>, text: &str) -> PyResult<Scenario> {
-    let inner = detached(py, || ScenarioFile::from_json(text).and_then(|f| f.validate()))?
-        .map_err(|e| problems(py, e))?;
+    let inner = detached(py, || {
+        ScenarioFile::from_json(text).and_then(|f| f.validate())
+    })?
+    .map_err(|e| problems(py, e))?;
     Ok(Scenario { inner })
 }
 

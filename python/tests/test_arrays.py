@@ -12,7 +12,7 @@ import ptzcov
 
 CASES = ["data/case_study_I.json", "data/case_study_II.json", "data/partition_shapes.json",
          "tests/regressions/cases/grad_narrow_gaussian.json",
-         "tests/regressions/cases/cg_tangent_equal_disks.json"]
+         "tests/regressions/cases/cg_tangent_equal_disks.json", "data/region.json"]
 
 
 @pytest.mark.parametrize("path", CASES)
@@ -91,3 +91,33 @@ def test_help_is_useful():
     assert "eval --json" in ptzcov.evaluate.__doc__
     assert "GIL" in ptzcov.evaluate.__doc__
     assert ptzcov.Scenario.from_dict.__doc__ and ptzcov.ScenarioError.__doc__
+
+
+@pytest.mark.parametrize("path", ["data/case_study_I.json", "data/region.json"])
+def test_simulation_arrays_have_one_row_per_recorded_step(path):
+    run = ptzcov.simulate(ptzcov.load_scenario(path), mode="fixed", t_final=0.5)
+    T, n = len(run.time), ptzcov.load_scenario(path).n_agents
+    assert run.states.shape == (T, n, 6) and run.states.dtype == np.float64
+    assert run.H.shape == run.covered_area.shape == run.step_length.shape == (T,)
+    assert run.ground_tracks.shape == (T, n, 2)
+    assert run.summary["steps"] == T - 1 and run.final.n_agents == n
+
+
+def test_long_calls_release_the_gil():
+    """While a simulation runs in another thread, this thread keeps running Python code: the
+    longest pause between its loop iterations stays far below the simulation's duration (with
+    the GIL held it would span the whole run)."""
+    import threading
+    import time
+
+    s = ptzcov.load_scenario("data/case_study_I.json")
+    worker = threading.Thread(target=ptzcov.simulate, args=(s,))
+    start = time.perf_counter()
+    worker.start()
+    last, longest = time.perf_counter(), 0.0
+    while worker.is_alive():
+        now = time.perf_counter()
+        longest, last = max(longest, now - last), now
+    duration = time.perf_counter() - start
+    worker.join()
+    assert duration > 0.1 and longest < duration / 3, (longest, duration)

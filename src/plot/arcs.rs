@@ -69,11 +69,15 @@ pub struct Boundaries {
 ///
 /// ```
 /// use ptzcov::plot::arcs::principal;
-/// // M = diag(2, 1)·R(0.3): the point at φ is c + diag(2, 1)·(cos(φ + 0.3), sin(φ + 0.3)).
-/// let (s, c) = 0.3f64.sin_cos();
-/// let ([big, small], angle, shift) = principal([[2.0 * c, -2.0 * s], [s, c]]);
+/// // M = R(0.5)·diag(2, 1)·R(0.3): the point at φ is c + R(0.5)·diag(2, 1)·u(φ + 0.3).
+/// let ((s, c), (s5, c5)) = (0.3f64.sin_cos(), 0.5f64.sin_cos());
+/// let m = [
+///     [c5 * 2.0 * c - s5 * s, -c5 * 2.0 * s - s5 * c],
+///     [s5 * 2.0 * c + c5 * s, -s5 * 2.0 * s + c5 * c],
+/// ];
+/// let ([big, small], angle, shift) = principal(m);
 /// assert!((big - 2.0).abs() < 1e-15 && (small - 1.0).abs() < 1e-15);
-/// assert!(angle.abs() < 1e-15 && (shift - 0.3).abs() < 1e-15);
+/// assert!((angle - 0.5).abs() < 1e-15 && (shift - 0.3).abs() < 1e-15);
 /// ```
 pub fn principal(m: [[f64; 2]; 2]) -> ([f64; 2], f64, f64) {
     let [[a, b], [c, d]] = m;
