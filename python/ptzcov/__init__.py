@@ -234,7 +234,7 @@ class Simulation:
     stopped, the time it stopped at, wall seconds, kernel counters). ``time`` (T,), ``states``
     (T, n, 6) in :data:`STATE_NAMES` order, ``H``, ``covered_area`` and ``step_length`` (T,):
     ``trajectory.json`` and ``objective.csv``. ``final``: the scenario at the final states
-    (``final.json``).
+    (``final.json``). ``files``: the text files of the run's folder by name (no SVGs).
     """
 
     summary: dict
@@ -244,6 +244,7 @@ class Simulation:
     covered_area: np.ndarray
     step_length: np.ndarray
     final: Scenario
+    files: dict = field(repr=False)
 
     @property
     def ground_tracks(self) -> np.ndarray:
@@ -251,15 +252,28 @@ class Simulation:
         return self.states[:, :, :2]
 
 
-def simulate(scenario: Scenario, mode: str = "monotone", t_final: float | None = None) -> Simulation:
-    """Simulates the scenario under the control law, as ``ptzcov simulate`` does.
+def simulate(
+    scenario: Scenario,
+    mode: str = "flow",
+    t_final: float | None = None,
+    *,
+    rtol: float | None = None,
+    atol: float | None = None,
+    output_dt: float | None = None,
+    record_steps: bool = False,
+) -> Simulation:
+    """Simulates the scenario under the control law, as ``ptzcov simulate`` does, with its
+    options.
 
-    ``mode``: ``"monotone"`` (a step is accepted only if H does not decrease) or ``"fixed"``
-    (explicit steps of dt, as in the paper). ``t_final`` overrides the scenario's final time.
-    Returns a :class:`Simulation`; raises :class:`ScenarioError` for a bad mode or final time
-    (the CLI's messages). Releases the GIL while it runs.
+    ``mode``: ``"flow"`` (the default: the projected flow integrated adaptively with local error
+    control ``rtol``/``atol`` and event location, sampled every ``output_dt``, by default the
+    scenario's dt), ``"monotone"`` (steps of dt, each accepted only if H does not decrease) or
+    ``"fixed"`` (explicit steps of dt, as in the paper). ``t_final`` overrides the scenario's
+    final time; ``record_steps`` keeps every accepted step (``files["steps.csv"]``).
+    Returns a :class:`Simulation`; raises :class:`ScenarioError` for a bad option (the CLI's
+    messages where the CLI has one). Releases the GIL while it runs.
     """
-    files = _native.simulate_files(scenario, mode, t_final)
+    files = _native.simulate_files(scenario, mode, t_final, rtol, atol, output_dt, record_steps)
     traj = json.loads(files["trajectory.json"])
     time = np.array(traj["time"], dtype=np.float64)
     states = np.array([[a[k] for k in STATE_NAMES] for a in traj["agents"]], dtype=np.float64)
@@ -274,6 +288,7 @@ def simulate(scenario: Scenario, mode: str = "monotone", t_final: float | None =
         covered_area=obj[:, 2],
         step_length=obj[:, 3],
         final=Scenario.from_json(files["final.json"]),
+        files=files,
     )
 
 

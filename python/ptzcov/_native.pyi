@@ -47,7 +47,13 @@ def check_gradient_json(scenario: Scenario, rel_tol: float = 1e-6, abs_tol: floa
     """What ``ptzcov check-gradient --json`` prints."""
 
 def simulate_files(
-    scenario: Scenario, mode: str = "monotone", t_final: float | None = None
+    scenario: Scenario,
+    mode: str = "flow",
+    t_final: float | None = None,
+    rtol: float | None = None,
+    atol: float | None = None,
+    output_dt: float | None = None,
+    record_steps: bool = False,
 ) -> dict[str, str]:
     """The text files of the run folder ``ptzcov simulate`` writes, by name."""
 

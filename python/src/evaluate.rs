@@ -2,7 +2,7 @@
 //! and the gradient check (`check-gradient --json`).
 
 use crate::scenario::Scenario;
-use crate::{detached, failure, scenario_error};
+use crate::{detached, failure, positive_finite};
 use ptzcov::cli::check_gradient::CheckReport;
 use ptzcov::coverage::Partition;
 use ptzcov::coverage::check::check_gradient;
@@ -36,14 +36,10 @@ pub fn check_gradient_json(
     rel_tol: f64,
     abs_tol: f64,
 ) -> PyResult<String> {
-    let bad: Vec<String> = [("rel_tol", rel_tol), ("abs_tol", abs_tol)]
-        .iter()
-        .filter(|(_, v)| !(v.is_finite() && *v > 0.0))
-        .map(|(name, v)| format!("{name}: {v} is not a positive finite number"))
-        .collect();
-    if !bad.is_empty() {
-        return Err(scenario_error(py, bad));
-    }
+    positive_finite(
+        py,
+        &[("rel_tol", Some(rel_tol)), ("abs_tol", Some(abs_tol))],
+    )?;
     let report = detached(py, || {
         let checks = check_gradient(&scenario.inner.swarm, rel_tol, abs_tol);
         CheckReport::new(checks, rel_tol, abs_tol)

@@ -29,6 +29,24 @@ pub(crate) fn scenario_error(py: Python<'_>, problems: Vec<String>) -> PyErr {
     err
 }
 
+/// Refuses, with one line each, the options given that are not positive finite numbers (the
+/// CLI's clap check of tolerances and times).
+pub(crate) fn positive_finite(py: Python<'_>, options: &[(&str, Option<f64>)]) -> PyResult<()> {
+    let bad: Vec<String> = options
+        .iter()
+        .filter_map(|&(name, v)| {
+            v.filter(|v| !(v.is_finite() && *v > 0.0))
+                .map(|v| (name, v))
+        })
+        .map(|(name, v)| format!("{name}: {v} is not a positive finite number"))
+        .collect();
+    if bad.is_empty() {
+        Ok(())
+    } else {
+        Err(scenario_error(py, bad))
+    }
+}
+
 /// Runs `f` with the GIL released, turning a panic into a `RuntimeError`.
 pub(crate) fn detached<T: Send>(py: Python<'_>, f: impl FnOnce() -> T + Send) -> PyResult<T> {
     py.allow_threads(|| catch_unwind(AssertUnwindSafe(f)))

@@ -51,7 +51,7 @@ def test_check_gradient_equals_check_gradient_json(name):
         assert ptzcov.check_gradient(ptzcov.load_scenario(path), **kwargs) == run.json()
 
 
-@pytest.mark.parametrize("mode", ["monotone", "fixed"])
+@pytest.mark.parametrize("mode", ["flow", "monotone", "fixed"])
 def test_simulate_equals_the_run_folder(tmp_path, mode):
     out = tmp_path / "run"
     run = cli("simulate", "data/case_study_I.json", "--out", out, "--t-final", "3",
@@ -82,3 +82,15 @@ def test_arrangement_equals_the_cli_on_the_example_list():
     want = run.json()
     assert got.pop("seconds") >= 0 and want.pop("seconds") >= 0
     assert got == want
+
+
+def test_flow_options_and_recorded_steps_equal_the_cli_s(tmp_path):
+    out = tmp_path / "run"
+    run = cli("simulate", "data/case_study_II.json", "--out", out, "--t-final", "2", "--rtol",
+              "1e-4", "--output-dt", "0.25", "--record", "steps", "--quiet")
+    assert run.code == 0, run.errors
+    sim = ptzcov.simulate(ptzcov.load_scenario("data/case_study_II.json"), t_final=2, rtol=1e-4,
+                          output_dt=0.25, record_steps=True)
+    for name in ("trajectory.csv", "objective.csv", "final.json", "steps.csv"):
+        assert sim.files[name] == (out / name).read_text(), name
+    assert np.allclose(np.diff(sim.time), 0.25)

@@ -76,6 +76,11 @@ def test_bad_options_are_scenario_errors():
     for t in (-1.0, 0.0, float("nan"), float("inf")):
         with pytest.raises(ptzcov.ScenarioError, match="t_final"):
             ptzcov.simulate(s, t_final=t)
+    run = cli("simulate", "data/case_study_I.json", "--out", "/nonexistent/x", "--mode", "fixed",
+              "--rtol", "1e-3", "--quiet")
+    with pytest.raises(ptzcov.ScenarioError) as err:
+        ptzcov.simulate(s, mode="fixed", rtol=1e-3)
+    assert run.code == 2 and err.value.problems == run.errors
     with pytest.raises(ptzcov.ScenarioError, match="rel_tol"):
         ptzcov.check_gradient(s, rel_tol=0.0)
     # Too many steps of the scenario's dt: the CLI's --t-final message.
