@@ -6,7 +6,7 @@ use crate::arrangement::Arrangement;
 use crate::arrangement::candidates::overlapping_pairs;
 use crate::coverage::baseline::polygon_partition;
 use crate::coverage::{Partition, Swarm, gradient};
-use crate::kernel::{Ellipse, Kernel, Predicate};
+use crate::kernel::{ConicKernel, Ellipse, Kernel, Predicate};
 use crate::workload::{random_ellipses, random_swarm};
 use serde::Serialize;
 use std::hint::black_box;

@@ -3,7 +3,7 @@
 //! the vertices is a planar embedding (Euler's formula, proofs/partition.md §8).
 
 use super::{Arrangement, HalfEdge, Placement};
-use crate::kernel::{Curve, Kernel};
+use crate::kernel::{ConicKernel, Curve};
 use std::fmt;
 
 /// A violated invariant of an arrangement or a partition: what failed, and where.
@@ -46,12 +46,12 @@ impl Arrangement {
     /// let b = Ellipse::from_axes([1.0, 0.0], 1.0, 1.0, 0.0).unwrap();
     /// assert_eq!(Arrangement::build(&k, &[(a, 0), (b, 1)], None).check(&k), Ok(()));
     /// ```
-    pub fn check(&self, kernel: &Kernel) -> Result<(), InvariantError> {
+    pub fn check<K: ConicKernel + ?Sized>(&self, kernel: &K) -> Result<(), InvariantError> {
         self.check_with(&self.rotations(kernel))
     }
 
     /// The counter-clockwise order around every vertex ([`Arrangement::rotation`]).
-    pub fn rotations(&self, kernel: &Kernel) -> Vec<Vec<HalfEdge>> {
+    pub fn rotations<K: ConicKernel + ?Sized>(&self, kernel: &K) -> Vec<Vec<HalfEdge>> {
         (0..self.vertices.len())
             .map(|v| self.rotation(kernel, v))
             .collect()

@@ -5,7 +5,7 @@
 //! proofs/partition.md ("Order around a vertex").
 
 use super::{Arrangement, Placement};
-use crate::kernel::{Kernel, Side};
+use crate::kernel::{ConicKernel, Side};
 use std::cmp::Ordering;
 
 /// A sub-arc traversed in one direction: `forward` follows the curve's parameter.
@@ -49,13 +49,13 @@ enum Bucket {
     ParallelBelow,
 }
 
-struct Local<'a> {
+struct Local<'a, K: ?Sized> {
     arr: &'a Arrangement,
-    kernel: &'a Kernel,
+    kernel: &'a K,
     v: usize,
 }
 
-impl Local<'_> {
+impl<K: ConicKernel + ?Sized> Local<'_, K> {
     fn is_segment(&self, c: usize) -> bool {
         self.arr.curves[c].region_edge.is_some()
     }
@@ -178,7 +178,7 @@ impl Arrangement {
     /// r = the arrival reversed, a transversal upper germ is a right turn, a lower one a left
     /// turn; an antiparallel germ goes straight on; a parallel one is a cusp, counter-clockwise
     /// when it lies clockwise of r.
-    pub fn turn(&self, kernel: &Kernel, v: usize, arriving: HalfEdge, leaving: HalfEdge) -> Turn {
+    pub fn turn<K: ConicKernel + ?Sized>(&self, kernel: &K, v: usize, arriving: HalfEdge, leaving: HalfEdge) -> Turn {
         let local = Local {
             arr: self,
             kernel,
@@ -210,7 +210,7 @@ impl Arrangement {
     /// Whether half-edge `h` leaving vertex `v` lies clockwise of `r` (also leaving `v`) by less
     /// than a half turn, infinitesimally so when the two are tangent: its counter-clockwise angle
     /// from `r`'s direction is in (π, 2π).
-    pub fn lies_below(&self, kernel: &Kernel, v: usize, r: HalfEdge, h: HalfEdge) -> bool {
+    pub fn lies_below<K: ConicKernel + ?Sized>(&self, kernel: &K, v: usize, r: HalfEdge, h: HalfEdge) -> bool {
         let local = Local {
             arr: self,
             kernel,
@@ -230,7 +230,7 @@ impl Arrangement {
 
     /// The half-edges leaving vertex `v` whose sub-arcs are not outside Ω, in counter-clockwise
     /// order (starting anywhere).
-    pub fn rotation(&self, kernel: &Kernel, v: usize) -> Vec<HalfEdge> {
+    pub fn rotation<K: ConicKernel + ?Sized>(&self, kernel: &K, v: usize) -> Vec<HalfEdge> {
         let local = Local {
             arr: self,
             kernel,

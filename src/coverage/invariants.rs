@@ -7,7 +7,7 @@ use super::loops::Tangents;
 use super::partition::{Label, Partition};
 use crate::arrangement::check::{InvariantError, ensure};
 use crate::arrangement::{HalfEdge, Placement};
-use crate::kernel::{Curve, Kernel};
+use crate::kernel::{ConicKernel, Curve};
 use std::collections::BTreeMap;
 
 impl Partition {
@@ -23,7 +23,7 @@ impl Partition {
     /// let p = Partition::build(&omega, &[Some(e)], vec![0.7], &Uniform, &k);
     /// assert_eq!(p.check(&k), Ok(()));
     /// ```
-    pub fn check(&self, kernel: &Kernel) -> Result<(), InvariantError> {
+    pub fn check<K: ConicKernel + ?Sized>(&self, kernel: &K) -> Result<(), InvariantError> {
         let rotations = self.arrangement.rotations(kernel);
         self.arrangement.check_with(&rotations)?;
         self.check_labels(&rotations)?;
@@ -77,9 +77,9 @@ impl Partition {
         Ok(())
     }
 
-    fn check_loops(
+    fn check_loops<K: ConicKernel + ?Sized>(
         &self,
-        kernel: &Kernel,
+        kernel: &K,
         rotations: &[Vec<HalfEdge>],
         tol: f64,
     ) -> Result<(), InvariantError> {
@@ -193,7 +193,7 @@ impl Partition {
 mod tests {
     use super::*;
     use crate::coverage::{Region, Uniform};
-    use crate::kernel::Ellipse;
+    use crate::kernel::{Ellipse, Kernel};
 
     fn two_circles() -> Partition {
         let omega = Region::new(vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]).unwrap();

@@ -6,7 +6,7 @@ use super::gradient::{AgentGradient, gradient};
 use super::partition::Partition;
 use super::swarm::Swarm;
 use crate::arrangement::candidates::{overlap, overlapping_pairs};
-use crate::kernel::{Ellipse, EllipseRelation, Kernel};
+use crate::kernel::{ConicKernel, Ellipse, EllipseRelation};
 
 /// What agent i computes on its own.
 #[derive(Debug, Clone, PartialEq)]
@@ -26,7 +26,7 @@ pub struct LocalView {
 }
 
 /// Whether two guaranteed regions (closed ellipses) meet, decided exactly.
-fn regions_meet(kernel: &Kernel, a: &Ellipse, b: &Ellipse) -> bool {
+fn regions_meet<K: ConicKernel + ?Sized>(kernel: &K, a: &Ellipse, b: &Ellipse) -> bool {
     if !overlap(&a.bbox(), &b.bbox()) {
         return false;
     }
@@ -38,7 +38,7 @@ fn regions_meet(kernel: &Kernel, a: &Ellipse, b: &Ellipse) -> bool {
 
 /// N_i for agent `i`: found with exact intersection tests against every other agent's region
 /// (bounding boxes first).
-pub fn neighbors_of(swarm: &Swarm, i: usize, kernel: &Kernel) -> Vec<usize> {
+pub fn neighbors_of<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K) -> Vec<usize> {
     let ellipses = swarm.guaranteed_ellipses_in(&swarm.frame().0);
     let Some(own) = ellipses[i] else {
         return Vec::new();
@@ -59,14 +59,14 @@ pub fn neighbors_of(swarm: &Swarm, i: usize, kernel: &Kernel) -> Vec<usize> {
 /// let mine = local_view(&s.swarm, 0, &Kernel::new());
 /// assert!((mine.gradient.value[0] - central[0].value[0]).abs() < 1e-12);
 /// ```
-pub fn local_view(swarm: &Swarm, i: usize, kernel: &Kernel) -> LocalView {
+pub fn local_view<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K) -> LocalView {
     view_with(swarm, i, neighbors_of(swarm, i, kernel), kernel)
 }
 
 /// Every agent's view at once: the guaranteed regions are computed once and candidate
 /// neighbours come from a grid over their bounding boxes, so this is near linear in the number
 /// of agents; each view is the same as [`local_view`]'s.
-pub fn local_views(swarm: &Swarm, kernel: &Kernel) -> Vec<LocalView> {
+pub fn local_views<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec<LocalView> {
     let ellipses = swarm.guaranteed_ellipses_in(&swarm.frame().0);
     let present: Vec<usize> = (0..ellipses.len())
         .filter(|&i| ellipses[i].is_some())
@@ -95,7 +95,7 @@ pub fn local_views(swarm: &Swarm, kernel: &Kernel) -> Vec<LocalView> {
 }
 
 /// Agent `i`'s view given its neighbours (increasing).
-fn view_with(swarm: &Swarm, i: usize, neighbors: Vec<usize>, kernel: &Kernel) -> LocalView {
+fn view_with<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, neighbors: Vec<usize>, kernel: &K) -> LocalView {
     let sub = Swarm {
         region: swarm.region.clone(),
         agents: std::iter::once(i)

@@ -5,7 +5,7 @@
 
 use super::partition::{Label, Partition};
 use crate::arrangement::{HalfEdge, Turn};
-use crate::kernel::{Curve, Heading, HorizontalTangents, Kernel};
+use crate::kernel::{ConicKernel, Curve, Heading, HorizontalTangents};
 
 /// A closed boundary loop of one label, traversed with the label on its left.
 #[derive(Debug, Clone, PartialEq)]
@@ -63,14 +63,14 @@ impl Partition {
     /// The boundary loops of every label inside Ω, each traversed with its label on the left.
     /// Where a region touches itself at a vertex, the next sub-arc is the first clockwise from
     /// the arrival direction in the exact order around the vertex.
-    pub fn loops(&self, kernel: &Kernel) -> Vec<Loop> {
+    pub fn loops<K: ConicKernel + ?Sized>(&self, kernel: &K) -> Vec<Loop> {
         self.loops_with(kernel, None)
     }
 
     /// [`Partition::loops`], with the order around every vertex when it was already computed.
-    pub(crate) fn loops_with(
+    pub(crate) fn loops_with<K: ConicKernel + ?Sized>(
         &self,
-        kernel: &Kernel,
+        kernel: &K,
         rotations: Option<&[Vec<HalfEdge>]>,
     ) -> Vec<Loop> {
         let mut tangents = Tangents::new(self);
@@ -112,9 +112,9 @@ impl Partition {
         out
     }
 
-    fn next_on_boundary(
+    fn next_on_boundary<K: ConicKernel + ?Sized>(
         &self,
-        kernel: &Kernel,
+        kernel: &K,
         rotations: Option<&[Vec<HalfEdge>]>,
         v: usize,
         cur: HalfEdge,
@@ -147,7 +147,7 @@ impl Partition {
     /// piece of ∂Ω, or with an arc traversed counter-clockwise (its ellipse's interior, which
     /// contains the label's region, on the left), has the unbounded complement of Ω or of that
     /// ellipse on its right: it is outer. Any other loop is outer when its turning number is +1.
-    pub(crate) fn is_outer(&self, kernel: &Kernel, hes: &[HalfEdge], t: &mut Tangents) -> bool {
+    pub(crate) fn is_outer<K: ConicKernel + ?Sized>(&self, kernel: &K, hes: &[HalfEdge], t: &mut Tangents) -> bool {
         let arr = &self.arrangement;
         hes.iter().any(|h| {
             h.forward || matches!(arr.curves[arr.edges[h.edge].curve].curve, Curve::Segment(_))
@@ -157,9 +157,9 @@ impl Partition {
     /// The turning number of a closed loop of half-edges: the degree of its tangent map, counted
     /// as the signed number of times the tangent passes the direction +x (half-open at each
     /// piece's start), along arcs and through the turns at vertices.
-    pub(crate) fn turning_number(
+    pub(crate) fn turning_number<K: ConicKernel + ?Sized>(
         &self,
-        kernel: &Kernel,
+        kernel: &K,
         hes: &[HalfEdge],
         t: &mut Tangents,
     ) -> i64 {
@@ -173,9 +173,9 @@ impl Partition {
         total
     }
 
-    fn tangents<'a>(
+    fn tangents<'a, K: ConicKernel + ?Sized>(
         &self,
-        kernel: &Kernel,
+        kernel: &K,
         curve: usize,
         t: &'a mut Tangents,
     ) -> &'a HorizontalTangents {
@@ -188,7 +188,7 @@ impl Partition {
     /// +1 (−1) when the tangent of half-edge `h` passes +x counter-clockwise (clockwise) along
     /// its arc: a counter-clockwise elliptic arc that contains its east point, a clockwise one
     /// that contains its west point; a whole ellipse passes once; a segment never.
-    fn arc_passes(&self, kernel: &Kernel, h: HalfEdge, t: &mut Tangents) -> i64 {
+    fn arc_passes<K: ConicKernel + ?Sized>(&self, kernel: &K, h: HalfEdge, t: &mut Tangents) -> i64 {
         let arr = &self.arrangement;
         let ed = &arr.edges[h.edge];
         if matches!(arr.curves[ed.curve].curve, Curve::Segment(_)) {
@@ -212,7 +212,7 @@ impl Partition {
     }
 
     /// The heading of `h`'s direction of travel at its end (`at_end`) or start.
-    fn heading(&self, kernel: &Kernel, h: HalfEdge, at_end: bool, t: &mut Tangents) -> Heading {
+    fn heading<K: ConicKernel + ?Sized>(&self, kernel: &K, h: HalfEdge, at_end: bool, t: &mut Tangents) -> Heading {
         let arr = &self.arrangement;
         let ed = &arr.edges[h.edge];
         let forward = match &arr.curves[ed.curve].curve {
@@ -237,9 +237,9 @@ impl Partition {
     /// vertex `v`: a left turn passes it when it starts south and ends north of or on the x-axis,
     /// a right turn when it ends south and starts north of or on it; a cusp counter-clockwise
     /// when it starts south or west, clockwise when it starts north or east.
-    fn turn_passes(
+    fn turn_passes<K: ConicKernel + ?Sized>(
         &self,
-        kernel: &Kernel,
+        kernel: &K,
         v: usize,
         arriving: HalfEdge,
         leaving: HalfEdge,

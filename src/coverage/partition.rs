@@ -12,7 +12,7 @@ use super::integrals::{
 use super::region::Region;
 use super::swarm::Swarm;
 use crate::arrangement::{Arrangement, Passage, Placement};
-use crate::kernel::{Counters, Curve, Ellipse, Kernel};
+use crate::kernel::{ConicKernel, Counters, Curve, Ellipse};
 use std::collections::BTreeMap;
 
 /// What lies on one side of a sub-arc.
@@ -101,6 +101,16 @@ impl References {
     }
 }
 
+/// What a partition is built from, in one frame: `region` and `ellipses` in its local
+/// coordinates, `quality` one per agent, `density` the user's (evaluated at user points).
+struct Input<'a> {
+    frame: Frame,
+    region: &'a Region,
+    ellipses: &'a [Option<Ellipse>],
+    quality: Vec<f64>,
+    density: &'a dyn Density,
+}
+
 /// Labels the sides of sub-arcs from the agents covering them (eqs. 14–16).
 struct Labeller<'a> {
     arr: &'a Arrangement,
@@ -109,7 +119,49 @@ struct Labeller<'a> {
 }
 
 impl Labeller<'_> {
-    fn label(&mut self, curves: impl Iterator<Item = usize> + Clone) -> Label {
+    /// The labels `[left, right]` of every sub-arc of `arr`, and the common regions, numbered in
+    /// order of their agent lists.
+    fn label(arr: &Arrangement, quality: &[f64]) -> (Vec<[Label; 2]>, Vec<CommonRegion>) {
+        let mut lab = Labeller {
+            arr,
+            quality,
+            common: BTreeMap::new(),
+        };
+        let mut sides: Vec<[Label; 2]> = (0..arr.edges.len()).map(|e| lab.sides(e)).collect();
+        let remap: BTreeMap<usize, usize> = (lab.common.values().enumerate())
+            .map(|(k, &old)| (old, k))
+            .collect();
+        for l in sides.iter_mut().flatten() {
+            if let Label::Common(k) = l {
+                *k = remap[k];
+            }
+        }
+        let common = (lab.common.into_keys())
+            .map(|agents| CommonRegion {
+                quality: quality[agents[0]],
+                agents,
+            })
+            .collect();
+        (sides, common)
+    }
+
+    /// The labels of the two sides of sub-arc `e`.
+    fn sides(&mut self, e: usize) -> [Label; 2] {
+        let ed = &self.arr.edges[e];
+        let inside = self.arr.inside(e).iter().copied();
+        match (ed.placement, self.arr.curves[ed.curve].curve) {
+            (Placement::Outside, _) => [Label::Outside, Label::Outside],
+            (Placement::Boundary, _) => [self.of(inside), Label::Outside],
+            (Placement::Inside, Curve::Ellipse(_)) => [
+                self.of(inside.clone().chain(std::iter::once(ed.curve))),
+                self.of(inside),
+            ],
+            (Placement::Inside, Curve::Segment(_)) => unreachable!("segments lie on ∂Ω"),
+        }
+    }
+
+    /// The label of the points inside exactly `curves`.
+    fn of(&mut self, curves: impl Iterator<Item = usize> + Clone) -> Label {
         let owners = curves.flat_map(|c| self.arr.curves[c].owners.iter().copied());
         // One pass for the best quality and how many agents attain it; the tied agents are
         // collected only for a common region (rare).
@@ -149,120 +201,87 @@ impl Partition {
     /// let r = 0.5f64.tan() - 0.1; // a disk of radius z·tan δ − r
     /// assert!((p.cell_area[0] - std::f64::consts::PI * r * r).abs() < 1e-12);
     /// ```
-    pub fn new(swarm: &Swarm, kernel: &Kernel) -> Partition {
-        let quality: Vec<f64> = (0..swarm.agents.len()).map(|i| swarm.quality(i)).collect();
+    pub fn new<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Partition {
         let (frame, region) = swarm.frame();
-        Partition::build_in(
+        let input = Input {
             frame,
-            &region,
-            &swarm.guaranteed_ellipses_in(&frame),
-            quality,
-            &*swarm.density,
-            kernel,
-        )
+            region: &region,
+            ellipses: &swarm.guaranteed_ellipses_in(&frame),
+            quality: (0..swarm.agents.len()).map(|i| swarm.quality(i)).collect(),
+            density: &*swarm.density,
+        };
+        Partition::assemble(input, kernel)
     }
 
     /// The partition of `region` by the guaranteed ellipses `ellipses` (`None`: empty) with
     /// qualities `quality`, one per agent, all in the user's coordinates.
-    pub fn build(
+    pub fn build<K: ConicKernel + ?Sized>(
         region: &Region,
         ellipses: &[Option<Ellipse>],
         quality: Vec<f64>,
         density: &dyn Density,
-        kernel: &Kernel,
+        kernel: &K,
     ) -> Partition {
-        Partition::build_in(
-            Frame::identity(),
+        let frame = Frame::identity();
+        let input = Input {
+            frame,
             region,
             ellipses,
             quality,
             density,
-            kernel,
-        )
+        };
+        Partition::assemble(input, kernel)
     }
 
-    /// [`Partition::build`] with `region` and `ellipses` given in `frame`'s local coordinates;
-    /// `density` is the user's (it is evaluated at user points).
-    pub fn build_in(
-        frame: Frame,
-        region: &Region,
-        ellipses: &[Option<Ellipse>],
-        quality: Vec<f64>,
-        density: &dyn Density,
-        kernel: &Kernel,
-    ) -> Partition {
+    /// Builds the partition in three steps: the arrangement of the ellipses and ∂Ω, the labels
+    /// of every sub-arc's sides (eqs. 14–16), the areas and masses by Green's theorem. In debug
+    /// builds with a certified kernel, its invariants are checked ([`Partition::check`]).
+    fn assemble<K: ConicKernel + ?Sized>(input: Input, kernel: &K) -> Partition {
         let before = kernel.counters();
-        let input: Vec<_> = ellipses
-            .iter()
-            .enumerate()
+        let owned: Vec<_> = (input.ellipses.iter().enumerate())
             .filter_map(|(i, e)| e.map(|e| (e, i)))
             .collect();
-        let edges = region.edges();
-        let arrangement = Arrangement::build_unchecked(kernel, &input, Some(&edges));
-        let mut lab = Labeller {
-            arr: &arrangement,
-            quality: &quality,
-            common: BTreeMap::new(),
-        };
-        let mut sides = Vec::with_capacity(arrangement.edges.len());
-        for (k, e) in arrangement.edges.iter().enumerate() {
-            let inside = arrangement.inside(k).iter().copied();
-            let s = match (e.placement, arrangement.curves[e.curve].curve) {
-                (Placement::Outside, _) => [Label::Outside, Label::Outside],
-                (Placement::Boundary, _) => [lab.label(inside), Label::Outside],
-                (Placement::Inside, Curve::Ellipse(_)) => [
-                    lab.label(inside.clone().chain(std::iter::once(e.curve))),
-                    lab.label(inside),
-                ],
-                (Placement::Inside, Curve::Segment(_)) => unreachable!("segments lie on ∂Ω"),
-            };
-            sides.push(s);
-        }
-        // Number the common regions in order of their agent lists.
-        let remap: BTreeMap<usize, usize> = lab
-            .common
-            .values()
-            .enumerate()
-            .map(|(k, &old)| (old, k))
-            .collect();
-        let common: Vec<CommonRegion> = lab
-            .common
-            .keys()
-            .map(|a| CommonRegion {
-                agents: a.clone(),
-                quality: quality[a[0]],
-            })
-            .collect();
-        for s in sides.iter_mut() {
-            for l in s.iter_mut() {
-                if let Label::Common(k) = l {
-                    *k = remap[k];
-                }
-            }
-        }
-        let n = ellipses.len();
-        let mut curve_of_agent = vec![None; n];
-        for (k, &(_, agent)) in input.iter().enumerate() {
+        let edges = input.region.edges();
+        let arrangement = Arrangement::build_unchecked(kernel, &owned, Some(&edges));
+        let (sides, common) = Labeller::label(&arrangement, &input.quality);
+        let mut curve_of_agent = vec![None; input.ellipses.len()];
+        for (k, &(_, agent)) in owned.iter().enumerate() {
             curve_of_agent[agent] = Some(arrangement.curve_of_input[k]);
         }
+        let n = input.ellipses.len();
         let mut p = Partition {
-            frame,
+            frame: input.frame,
             arrangement,
             curve_of_agent,
             sides,
+            common_area: vec![0.0; common.len()],
             common,
-            quality,
+            quality: input.quality,
             cell_area: vec![0.0; n],
-            common_area: Vec::new(),
             neutral_area: 0.0,
-            region_area: region.area(),
+            region_area: input.region.area(),
             cell_mass: Vec::new(),
             common_mass: Vec::new(),
             counters: Counters::default(),
-            anchor: region.vertices()[0],
+            anchor: input.region.vertices()[0],
         };
-        p.common_area = vec![0.0; p.common.len()];
-        let refs = References::new(&p);
+        p.measure_areas();
+        p.measure_masses(input.density);
+        p.counters = kernel.counters().since(&before);
+        #[cfg(debug_assertions)]
+        if kernel.is_certified() {
+            // A fresh kernel, so the checks are not counted as the build's work.
+            if let Err(e) = p.check(&crate::kernel::Kernel::new()) {
+                panic!("partition invariant violated: {e}");
+            }
+        }
+        p
+    }
+
+    /// |W_i|, |W_c^l| and |O| by Green's theorem, each label's about its own point.
+    fn measure_areas(&mut self) {
+        let refs = References::new(self);
+        let p = &*self;
         let area = p.integrate(&mut |e, sides| {
             let ed = &p.arrangement.edges[e];
             match &p.arrangement.curves[ed.curve].curve {
@@ -274,31 +293,23 @@ impl Partition {
                 Curve::Segment(_) => [p.edge_area(e, refs.of(sides[0])), 0.0],
             }
         });
-        (p.cell_area, p.common_area, p.neutral_area) = area;
-        match density.constant() {
-            Some(c) => {
-                p.cell_mass = p.cell_area.iter().map(|a| c * a).collect();
-                p.common_mass = p.common_area.iter().map(|a| c * a).collect();
-            }
-            None => {
-                let local = frame.density(density);
-                let (cells, commons, _) = p.integrate(&mut |e, _| {
-                    let v = p.edge_density(e, &local);
-                    [v, v]
-                });
-                (p.cell_mass, p.common_mass) = (cells, commons);
-            }
+        (self.cell_area, self.common_area, self.neutral_area) = area;
+    }
+
+    /// ∫φ over each cell and common region: the areas scaled for a constant density, else
+    /// boundary integrals of its x-antiderivative (in user coordinates).
+    fn measure_masses(&mut self, density: &dyn Density) {
+        if let Some(c) = density.constant() {
+            self.cell_mass = self.cell_area.iter().map(|a| c * a).collect();
+            self.common_mass = self.common_area.iter().map(|a| c * a).collect();
+            return;
         }
-        p.counters = kernel.counters().since(&before);
-        #[cfg(debug_assertions)]
-        {
-            // A fresh kernel, so the checks are not counted as the build's work.
-            let k = Kernel::new();
-            if let Err(e) = p.check(&k) {
-                panic!("partition invariant violated: {e}");
-            }
-        }
-        p
+        let local = self.frame.density(density);
+        let (cells, commons, _) = self.integrate(&mut |e, _| {
+            let v = self.edge_density(e, &local);
+            [v, v]
+        });
+        (self.cell_mass, self.common_mass) = (cells, commons);
     }
 
     /// The point the area of `label` is taken about: the centre of the ellipse of its agent (of

@@ -1,8 +1,9 @@
 //! The plain floating-point kernel: the certified kernel's polynomials evaluated and solved in
 //! `f64`, with no error bound, no filter and no exact fallback. Equal means equal `f64` keys, a
-//! tangency is a root the solver returns twice, a side is the sign of an `f64`. It is there to
-//! measure what exactness costs (benches/kernel.rs) and what it buys (tests/kernel.rs counts the
-//! degenerate fixtures it gets wrong).
+//! tangency is a root the solver returns twice, a side is the sign of an `f64`, a heading the
+//! order of two `f64` keys. It is there to measure what exactness costs (benches/kernel.rs,
+//! `ptzcov bench`) and what it buys (tests/kernel.rs and `ptzcov bench` count the degenerate
+//! fixtures and arrangements it gets wrong).
 
 use super::counters::{AtomicCounters, Counters, Path, Predicate};
 use super::curve::{Curve, CurveError, Ellipse, Segment};
@@ -10,9 +11,11 @@ use super::intersect::{
     EllipseIntersection, EllipseRelation, IntersectionPoint, Sample, SegmentIntersection, Side,
     relation_of, sample_in, side_from_sign,
 };
+use super::orientation::HorizontalTangents;
 use super::param::{Param, angle_to_key, key_of_t};
 use super::polys::{self, ellipse_on_line, quartic};
 use super::quartic::{cubic_largest_root, float_real_roots};
+use super::refine::{self, RefinedParam};
 use super::traits::ConicKernel;
 use super::{SamplePoint, checked_sample};
 use std::cmp::Ordering;
@@ -137,6 +140,10 @@ impl ConicKernel for FloatKernel {
         "float"
     }
 
+    fn is_certified(&self) -> bool {
+        false
+    }
+
     fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
         self.count(Predicate::Pair);
         let c = quartic::<f64>(a, b);
@@ -245,6 +252,20 @@ impl ConicKernel for FloatKernel {
             Curve::Segment(s) => polys::line(s, &p),
         };
         Ok(side_from_sign(of, sign(v)))
+    }
+
+    fn refine(&self, on: &Ellipse, other: &Curve, p: &Param) -> RefinedParam {
+        // Its parameters are single keys: refinement takes them as they are.
+        refine::refine(on, other, p)
+    }
+
+    fn horizontal_tangents(&self, e: &Ellipse) -> HorizontalTangents {
+        HorizontalTangents::of(e)
+    }
+
+    fn compare_tangent(&self, t: &HorizontalTangents, east: bool, p: &Param) -> Ordering {
+        self.count(Predicate::Compare);
+        t.key(east).partial_cmp(&p.key()).unwrap_or(Ordering::Equal)
     }
 
     fn counters(&self) -> Counters {

@@ -11,12 +11,12 @@
 //! exact orientation of three points. The mathematics is in proofs/intersection.md.
 //!
 //! Inputs are checked at the boundary: curves by their constructors, points by
-//! [`Kernel::point_side`] (an error for NaN or infinity). Samples and parameters are the kernel's
+//! [`ConicKernel::point_side`] (an error for NaN or infinity). Samples and parameters are the kernel's
 //! own values; a method given one that breaks its documented contract (a non-finite key,
 //! `sample_between` with a ≥ b) panics with a message saying so.
 //!
 //! ```
-//! use ptzcov::kernel::{Ellipse, EllipseRelation, Kernel};
+//! use ptzcov::kernel::{ConicKernel, Ellipse, EllipseRelation, Kernel};
 //! let k = Kernel::new();
 //! let a = Ellipse::from_axes([0.0, 0.0], 2.0, 1.0, 0.0).unwrap();
 //! let b = Ellipse::from_axes([0.0, 0.0], 2.0, 1.0, std::f64::consts::FRAC_PI_2).unwrap();
@@ -62,7 +62,7 @@ use param::ExactParam;
 use rug::Rational;
 use std::cmp::Ordering;
 
-/// A sample point of a curve prepared for repeated side tests ([`Kernel::side_at`]).
+/// A sample point of a curve prepared for repeated side tests ([`ConicKernel::side_at`]).
 #[derive(Debug, Clone)]
 pub struct SamplePoint {
     on: Curve,
@@ -70,8 +70,8 @@ pub struct SamplePoint {
     fe: Option<intersect::FilterPoint>,
 }
 
-/// The certified kernel: predicates and constructions on ellipses and segments, each decided
-/// exactly, with counters. `Sync`: one kernel can serve several threads.
+/// The certified kernel: the predicates and constructions of [`ConicKernel`] on ellipses and
+/// segments, each decided exactly, with counters. `Sync`: one kernel can serve several threads.
 #[derive(Debug, Default)]
 pub struct Kernel {
     counters: AtomicCounters,
@@ -118,11 +118,6 @@ impl Kernel {
         }
     }
 
-    /// The counters so far.
-    pub fn counters(&self) -> Counters {
-        self.counters.snapshot()
-    }
-
     /// Decides one call of `kind`: the filter's answer when it certifies one (never for an
     /// exact-only kernel), else the exact answer; counts the path taken.
     fn decide<T>(
@@ -139,9 +134,18 @@ impl Kernel {
         self.counters.bump(kind, path);
         value
     }
+}
 
-    /// The relation and common points of two ellipses, in increasing order along `a`.
-    pub fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
+impl ConicKernel for Kernel {
+    fn name(&self) -> &'static str {
+        "certified"
+    }
+
+    fn is_certified(&self) -> bool {
+        true
+    }
+
+    fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
         self.decide(
             Predicate::Pair,
             || intersect::filter_ellipses(a, b),
@@ -149,9 +153,7 @@ impl Kernel {
         )
     }
 
-    /// The common points of an ellipse and a segment (its end points included), in increasing
-    /// order along the segment.
-    pub fn intersect_segment(&self, e: &Ellipse, s: &Segment) -> SegmentIntersection {
+    fn intersect_segment(&self, e: &Ellipse, s: &Segment) -> SegmentIntersection {
         self.decide(
             Predicate::Segment,
             || intersect::filter_segment(e, s),
@@ -159,8 +161,7 @@ impl Kernel {
         )
     }
 
-    /// Exact order of two parameters of the same curve (`Equal` means the same point).
-    pub fn compare(&self, a: &Param, b: &Param) -> Ordering {
+    fn compare(&self, a: &Param, b: &Param) -> Ordering {
         self.decide(
             Predicate::Compare,
             || a.cmp_filter(b),
@@ -168,11 +169,7 @@ impl Kernel {
         )
     }
 
-    /// A parameter strictly between `a < b` (same curve, in key order).
-    ///
-    /// # Panics
-    /// If `a < b` does not hold (checked exactly when the enclosures overlap).
-    pub fn sample_between(&self, a: &Param, b: &Param) -> Sample {
+    fn sample_between(&self, a: &Param, b: &Param) -> Sample {
         let (_, ahi) = a.enclosure();
         let (blo, _) = b.enclosure();
         if ahi < blo {
@@ -201,9 +198,7 @@ impl Kernel {
         }
     }
 
-    /// A parameter on an ellipse after `last` or before `first` (the arc through φ = π), where
-    /// `first ≤ last` are the extreme parameters met on the ellipse.
-    pub fn sample_wrapping(&self, first: &Param, last: &Param) -> Sample {
+    fn sample_wrapping(&self, first: &Param, last: &Param) -> Sample {
         if last.enclosure().1 < 2.0 || !matches!(*last.exact_value(), ExactParam::Infinity) {
             return Sample::Infinity;
         }
@@ -221,19 +216,7 @@ impl Kernel {
         }
     }
 
-    /// Which side of `of` the point of `on` at parameter `at` lies on.
-    ///
-    /// # Panics
-    /// If `at` is a key that is not finite, or an ellipse key outside [−2, 2].
-    pub fn side(&self, on: &Curve, at: &Sample, of: &Curve) -> Side {
-        self.side_at(&self.sample_point(on, at), of)
-    }
-
-    /// The point of `on` at `at`, prepared once for side tests against several curves.
-    ///
-    /// # Panics
-    /// If `at` is a key that is not finite, or an ellipse key outside [−2, 2].
-    pub fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
+    fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
         let at = checked_sample(on, at);
         let fe = if self.exact_only {
             None
@@ -243,8 +226,7 @@ impl Kernel {
         SamplePoint { on: *on, at, fe }
     }
 
-    /// Which side of `of` a prepared sample point lies on.
-    pub fn side_at(&self, p: &SamplePoint, of: &Curve) -> Side {
+    fn side_at(&self, p: &SamplePoint, of: &Curve) -> Side {
         self.decide(
             Predicate::Side,
             || p.fe.as_ref().and_then(|x| intersect::side_filter(x, of)),
@@ -252,17 +234,7 @@ impl Kernel {
         )
     }
 
-    /// Which side of `of` the point `p` (exact coordinates) lies on: inside, on or outside an
-    /// ellipse; left of, on or right of a segment's line. An error if `p` is not finite.
-    ///
-    /// ```
-    /// use ptzcov::kernel::{Curve, CurveError, Ellipse, Kernel, Side};
-    /// let c = Curve::Ellipse(Ellipse::from_axes([0.0, 0.0], 2.0, 1.0, 0.0).unwrap());
-    /// let k = Kernel::new();
-    /// assert_eq!(k.point_side([2.0, 0.0], &c), Ok(Side::On));
-    /// assert_eq!(k.point_side([f64::NAN, 0.0], &c), Err(CurveError::NonFinite));
-    /// ```
-    pub fn point_side(&self, p: [f64; 2], of: &Curve) -> Result<Side, CurveError> {
+    fn point_side(&self, p: [f64; 2], of: &Curve) -> Result<Side, CurveError> {
         if !p.iter().all(|v| v.is_finite()) {
             return Err(CurveError::NonFinite);
         }
@@ -273,48 +245,19 @@ impl Kernel {
         ))
     }
 
-    /// The point of `on` at a sample parameter, in floating point.
-    pub fn sample_coords(&self, on: &Curve, at: &Sample) -> [f64; 2] {
-        match (on, at) {
-            (Curve::Ellipse(e), Sample::Infinity) => e.point(std::f64::consts::PI),
-            (Curve::Ellipse(e), Sample::Key(k)) => e.point(key_to_angle(*k)),
-            (Curve::Ellipse(e), Sample::Exact(t)) => e.point(2.0 * t.to_f64().atan()),
-            (Curve::Segment(s), Sample::Key(x)) => s.point(*x),
-            (Curve::Segment(s), Sample::Exact(x)) => s.point(x.to_f64()),
-            (Curve::Segment(s), Sample::Infinity) => s.point(1.0),
-        }
+    fn refine(&self, on: &Ellipse, other: &Curve, p: &Param) -> RefinedParam {
+        refine::refine(on, other, p)
     }
-}
 
-impl ConicKernel for Kernel {
-    fn name(&self) -> &'static str {
-        "certified"
+    fn horizontal_tangents(&self, e: &Ellipse) -> HorizontalTangents {
+        HorizontalTangents::of(e)
     }
-    fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection {
-        Kernel::intersect_ellipses(self, a, b)
+
+    fn compare_tangent(&self, t: &HorizontalTangents, east: bool, p: &Param) -> Ordering {
+        self.compare_tangent_exactly(t, east, p)
     }
-    fn intersect_segment(&self, e: &Ellipse, s: &Segment) -> SegmentIntersection {
-        Kernel::intersect_segment(self, e, s)
-    }
-    fn compare(&self, a: &Param, b: &Param) -> Ordering {
-        Kernel::compare(self, a, b)
-    }
-    fn sample_between(&self, a: &Param, b: &Param) -> Sample {
-        Kernel::sample_between(self, a, b)
-    }
-    fn sample_wrapping(&self, first: &Param, last: &Param) -> Sample {
-        Kernel::sample_wrapping(self, first, last)
-    }
-    fn sample_point(&self, on: &Curve, at: &Sample) -> SamplePoint {
-        Kernel::sample_point(self, on, at)
-    }
-    fn side_at(&self, p: &SamplePoint, of: &Curve) -> Side {
-        Kernel::side_at(self, p, of)
-    }
-    fn point_side(&self, p: [f64; 2], of: &Curve) -> Result<Side, CurveError> {
-        Kernel::point_side(self, p, of)
-    }
+
     fn counters(&self) -> Counters {
-        Kernel::counters(self)
+        self.counters.snapshot()
     }
 }

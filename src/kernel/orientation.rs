@@ -69,20 +69,8 @@ struct TangentPoint {
 /// comparison with the parameters of its vertices.
 ///
 /// ```
-/// use ptzcov::kernel::{Ellipse, Heading, Kernel};
-/// let k = Kernel::new();
-/// let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
-/// let b = Ellipse::from_axes([1.0, 0.0], 1.0, 1.0, 0.0).unwrap();
-/// let x = k.intersect_ellipses(&a, &b);
-/// let t = k.horizontal_tangents(&a);
-/// // The circles meet at φ = −π/3 and φ = π/3; a's tangent points up-left and up-right there.
-/// assert_eq!(k.heading(&t, &x.points[0].on_first), Heading::North);
-/// // The arc of a from φ = −π/3 to π/3 passes neither horizontal-tangent point (φ = ∓π/2).
-/// let (p, q) = (&x.points[0].on_first, &x.points[1].on_first);
-/// assert!(!k.passes(&t, true, p, q, false) && !k.passes(&t, false, p, q, false));
-/// // Its complement, from π/3 round through π to −π/3, passes both.
-/// assert!(k.passes(&t, true, q, p, true) && k.passes(&t, false, q, p, true));
-/// ```
+/// Made by [`ConicKernel::horizontal_tangents`](super::ConicKernel::horizontal_tangents) and
+/// read by its `heading` and `passes`.
 #[derive(Debug, Clone)]
 pub struct HorizontalTangents {
     m: [[f64; 2]; 2],
@@ -137,10 +125,10 @@ fn key_enclosure(t: Option<Fe>) -> (f64, f64) {
     }
 }
 
-impl Kernel {
+impl HorizontalTangents {
     /// The horizontal-tangent points of `e`, with certified key enclosures (exact values are
     /// computed only when a comparison needs them).
-    pub fn horizontal_tangents(&self, e: &Ellipse) -> HorizontalTangents {
+    pub(super) fn of(e: &Ellipse) -> HorizontalTangents {
         let m = e.matrix();
         let [m21, m22] = m[1];
         let point = |lo: f64, hi: f64| TangentPoint {
@@ -175,9 +163,22 @@ impl Kernel {
         t
     }
 
+    /// The `f64` key of the east (`east`) or west point: the middle of its enclosure.
+    pub(super) fn key(&self, east: bool) -> f64 {
+        let tp = self.point(east);
+        0.5 * (tp.lo + tp.hi)
+    }
+}
+
+impl Kernel {
     /// Exact order of the east (`east`) or west point of `t` against a parameter `p` of the same
     /// ellipse.
-    fn compare_tangent(&self, t: &HorizontalTangents, east: bool, p: &Param) -> Ordering {
+    pub(super) fn compare_tangent_exactly(
+        &self,
+        t: &HorizontalTangents,
+        east: bool,
+        p: &Param,
+    ) -> Ordering {
         let tp = t.point(east);
         let (lo, hi) = p.enclosure();
         self.decide(
@@ -194,47 +195,22 @@ impl Kernel {
             || t.exact(east).cmp(&p.exact_value()),
         )
     }
+}
 
-    /// Which way the forward tangent of the ellipse of `t` points at its parameter `p`: east or
-    /// west at the horizontal-tangent points, north on the arc from the east point forward to
-    /// the west point, south on the rest.
-    pub fn heading(&self, t: &HorizontalTangents, p: &Param) -> Heading {
-        let (e, w) = (
-            self.compare_tangent(t, true, p),
-            self.compare_tangent(t, false, p),
-        );
-        match (e, w) {
-            (Ordering::Equal, _) => Heading::East,
-            (_, Ordering::Equal) => Heading::West,
-            _ => {
-                // `p` strictly between the two points in parameter order.
-                let between = e != w;
-                if between == t.east_first() {
-                    Heading::North
-                } else {
-                    Heading::South
-                }
+/// The heading at a parameter whose order against the east and the west point of `t` is `e` and
+/// `w` ([`ConicKernel::heading`](super::ConicKernel::heading)).
+pub(super) fn heading(t: &HorizontalTangents, e: Ordering, w: Ordering) -> Heading {
+    match (e, w) {
+        (Ordering::Equal, _) => Heading::East,
+        (_, Ordering::Equal) => Heading::West,
+        _ => {
+            // `p` strictly between the two points in parameter order.
+            let between = e != w;
+            if between == t.east_first() {
+                Heading::North
+            } else {
+                Heading::South
             }
-        }
-    }
-
-    /// Whether the arc of the ellipse of `t` from parameter `from` forward to `to` contains its
-    /// east (`east`) or west point in the half-open range (from, to]. `wraps`: the arc passes
-    /// φ = π (t = ∞), so it is (from, ∞] ∪ (−∞, to].
-    pub fn passes(
-        &self,
-        t: &HorizontalTangents,
-        east: bool,
-        from: &Param,
-        to: &Param,
-        wraps: bool,
-    ) -> bool {
-        let after_from = self.compare_tangent(t, east, from) == Ordering::Greater;
-        let up_to = || self.compare_tangent(t, east, to) != Ordering::Greater;
-        if wraps {
-            after_from || up_to()
-        } else {
-            after_from && up_to()
         }
     }
 }
@@ -242,6 +218,7 @@ impl Kernel {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::kernel::ConicKernel;
 
     /// The forward tangent's heading in floating point, away from the horizontal points.
     fn float_heading(e: &Ellipse, phi: f64) -> Heading {

@@ -252,21 +252,6 @@ impl Param {
         }
     }
 
-    /// (cos φ, sin φ) of an ellipse parameter, from its key without trigonometry: with w = t in
-    /// the chart |κ| ≤ 1 and w = 1/t beyond, (±(1 − w²), 2w)/(1 + w²).
-    pub fn cos_sin(&self) -> [f64; 2] {
-        let k = self.key;
-        let (w, sign) = if k > 1.0 {
-            (2.0 - k, -1.0)
-        } else if k < -1.0 {
-            (-2.0 - k, -1.0)
-        } else {
-            (k, 1.0)
-        };
-        let d = 1.0 + w * w;
-        [sign * (1.0 - w * w) / d, 2.0 * w / d]
-    }
-
     /// Whether the parameter lies on an ellipse (rather than a segment).
     pub fn on_ellipse(&self) -> bool {
         self.on_ellipse

@@ -1,13 +1,13 @@
 //! Ellipse parameters to `f64` precision, for the closed-form integrals on arcs.
 //!
 //! A [`Param`]'s certified enclosure is as wide as the filter needed to order it (often 10⁻¹⁰,
-//! and 10⁻⁴ at coordinates of 10⁵): good enough to decide, not to integrate. [`Kernel::refine`]
-//! polishes it by Newton's method on the implicit form of the other curve, evaluated relative to
-//! the ellipse's own centre (and, for a line, with a compensated constant term) so that nothing
-//! cancels at large coordinates, and never leaves the certified enclosure.
+//! and 10⁻⁴ at coordinates of 10⁵): good enough to decide, not to integrate.
+//! [`ConicKernel::refine`](super::ConicKernel::refine) polishes it by Newton's method on the
+//! implicit form of the other curve, evaluated relative to the ellipse's own centre (and, for a
+//! line, with a compensated constant term) so that nothing cancels at large coordinates, and
+//! never leaves the certified enclosure.
 //! proofs/partition.md ("Arc end points") bounds the result.
 
-use super::Kernel;
 use super::curve::{Curve, Ellipse};
 use super::param::{Param, key_to_angle};
 
@@ -148,30 +148,16 @@ impl Form {
 /// path, refined to 2⁻⁶⁰ relative.
 const TIGHT: f64 = 8.0 * f64::EPSILON;
 
-impl Kernel {
-    /// The parameter `p` of ellipse `on` at a simple common point with `other`, to `f64`
-    /// precision: safeguarded Newton iteration on `other`'s implicit form pulled back to `on`,
-    /// kept inside `p`'s certified enclosure. A tight enclosure (from the exact path, which also
-    /// decides every tangency) is used as it is.
-    ///
-    /// ```
-    /// use ptzcov::kernel::{Curve, Ellipse, Kernel};
-    /// let k = Kernel::new();
-    /// let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
-    /// let b = Ellipse::from_axes([1.0, 0.0], 1.0, 1.0, 0.0).unwrap();
-    /// let x = k.intersect_ellipses(&a, &b);
-    /// let r = k.refine(&a, &Curve::Ellipse(b), &x.points[1].on_first);
-    /// // The unit circles about (0, 0) and (1, 0) meet at φ = ±π/3.
-    /// assert!((r.angle - std::f64::consts::FRAC_PI_3).abs() < 4e-16);
-    /// assert!((r.cos_sin[0] - 0.5).abs() < 2e-16);
-    /// ```
-    pub fn refine(&self, on: &Ellipse, other: &Curve, p: &Param) -> RefinedParam {
-        let (lo, hi) = p.enclosure();
-        if hi - lo <= TIGHT {
-            return RefinedParam::at_key(p.key());
-        }
-        RefinedParam::at_key(newton(&Form::new(on, other), p.key(), lo, hi))
+/// The parameter `p` of ellipse `on` at a simple common point with `other`, to `f64` precision:
+/// safeguarded Newton iteration on `other`'s implicit form pulled back to `on`, kept inside `p`'s
+/// certified enclosure. A tight enclosure (from the exact path, which also decides every
+/// tangency, or a plain kernel's single key) is used as it is.
+pub(super) fn refine(on: &Ellipse, other: &Curve, p: &Param) -> RefinedParam {
+    let (lo, hi) = p.enclosure();
+    if hi - lo <= TIGHT {
+        return RefinedParam::at_key(p.key());
     }
+    RefinedParam::at_key(newton(&Form::new(on, other), p.key(), lo, hi))
 }
 
 /// A root of `f` in `[lo, hi]` from `start`: Newton steps while they stay inside the bracket and
@@ -216,7 +202,7 @@ fn newton(f: &Form, start: f64, lo: f64, hi: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernel::Segment;
+    use crate::kernel::{ConicKernel, Kernel, Segment};
 
     #[test]
     fn unit_point_derivative_matches_differences() {

@@ -6,7 +6,7 @@
 //! does not decrease, halving the step length until it does.
 
 use crate::coverage::{AgentState, CameraMode, Partition, Region, Swarm, gradient};
-use crate::kernel::{Counters, Kernel};
+use crate::kernel::{ConicKernel, Counters, Kernel};
 
 /// How steps are taken.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]

@@ -4,7 +4,7 @@
 
 use ptzcov::arrangement::Arrangement;
 use ptzcov::coverage::{Region, RegionError};
-use ptzcov::kernel::{Curve, CurveError, Ellipse, EllipseRelation, Kernel, orient2d};
+use ptzcov::kernel::{ConicKernel, Curve, CurveError, Ellipse, EllipseRelation, Kernel, orient2d};
 use std::cmp::Ordering;
 use std::path::{Path, PathBuf};
 
