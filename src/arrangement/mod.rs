@@ -215,7 +215,7 @@ impl Arrangement {
             curve_of_input: set.curve_of_input,
             points: PointStore::default(),
         };
-        let mut splitter = Splitter::new(kernel, &col, &union, &neighbors, n_ell);
+        let mut splitter = Splitter::new(kernel, &col, &union, &neighbors, n_ell, arr.vertices.len());
         for c in 0..n_curves {
             splitter.split(&mut arr, c);
         }

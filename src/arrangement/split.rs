@@ -73,6 +73,9 @@ pub(super) struct Splitter<'a, K: ?Sized> {
     pub ellipses: usize,
     ends: Ends,
     inside: Vec<usize>,
+    /// Per vertex, the first ellipse that refined it and the point's (cos, sin) there: the other
+    /// ellipses through the vertex project this one point (one point per vertex).
+    anchors: Vec<Option<(usize, [f64; 2])>>,
 }
 
 impl<'a, K: ConicKernel + ?Sized> Splitter<'a, K> {
@@ -82,6 +85,7 @@ impl<'a, K: ConicKernel + ?Sized> Splitter<'a, K> {
         union: &'a VertexUnion,
         neighbors: &'a Neighbors,
         ellipses: usize,
+        vertices: usize,
     ) -> Self {
         Splitter {
             kernel,
@@ -91,6 +95,7 @@ impl<'a, K: ConicKernel + ?Sized> Splitter<'a, K> {
             ellipses,
             ends: Ends::default(),
             inside: Vec::new(),
+            anchors: vec![None; vertices],
         }
     }
 
@@ -100,7 +105,7 @@ impl<'a, K: ConicKernel + ?Sized> Splitter<'a, K> {
         let curve = arr.curves[c].curve;
         let union = self.union;
         let ps = union.positions(c);
-        self.prepare_ends(arr, curve, ps);
+        self.prepare_ends(arr, curve, c, ps);
         let k = ps.len();
         let n_sub = match (k, matches!(curve, Curve::Ellipse(_))) {
             (0, _) => 1,
@@ -136,7 +141,8 @@ impl<'a, K: ConicKernel + ?Sized> Splitter<'a, K> {
 
     /// Each position's vertex, parameter reference and, on an ellipse, end point to `f64`
     /// precision, kept in the exact order (a refined value never passes its predecessor's).
-    fn prepare_ends(&mut self, arr: &Arrangement, curve: Curve, ps: &[Position]) {
+    /// Every ellipse through a vertex after the first projects the first one's point.
+    fn prepare_ends(&mut self, arr: &Arrangement, curve: Curve, c: usize, ps: &[Position]) {
         let (col, ends) = (self.col, &mut self.ends);
         ends.vertex.clear();
         ends.vertex
@@ -144,13 +150,23 @@ impl<'a, K: ConicKernel + ?Sized> Splitter<'a, K> {
         ends.param.clear();
         ends.param.extend(ps.iter().map(|p| col.param_ref(&p.inc)));
         ends.refined.clear();
-        for pos in ps {
+        for (pos, &v) in ps.iter().zip(&ends.vertex) {
             let at = col.param(&pos.inc);
             let r = match &curve {
-                Curve::Ellipse(e) => {
-                    self.kernel
-                        .refine(e, &arr.curves[pos.inc.other as usize].curve, at)
-                }
+                Curve::Ellipse(e) => match self.anchors[v] {
+                    Some((a, u)) => {
+                        let Curve::Ellipse(from) = &arr.curves[a].curve else {
+                            unreachable!("anchors are ellipses")
+                        };
+                        self.kernel.project(e, from, u, at)
+                    }
+                    None => {
+                        let other = &arr.curves[pos.inc.other as usize].curve;
+                        let r = self.kernel.refine(e, other, at);
+                        self.anchors[v] = Some((c, r.cos_sin));
+                        r
+                    }
+                },
                 Curve::Segment(_) => RefinedParam {
                     key: at.key(),
                     angle: at.key(),

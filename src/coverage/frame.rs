@@ -3,7 +3,7 @@
 //! footprint centres included (proofs/partition.md, "A local frame"). Densities keep seeing the
 //! user's coordinates, and every coordinate reported to a user is mapped back.
 
-use super::density::Density;
+use super::density::{Density, GaussianBump};
 use super::region::Region;
 use std::borrow::Cow;
 
@@ -77,19 +77,31 @@ impl Frame {
 
     /// `density` as a function of local points: it is evaluated at the user point.
     pub fn density<'a>(&self, density: &'a dyn Density) -> FrameDensity<'a> {
+        let bumps = density
+            .bumps()
+            .iter()
+            .map(|g| GaussianBump {
+                mean: self.to_local(g.mean),
+                ..*g
+            })
+            .collect();
         FrameDensity {
             frame: *self,
             density,
+            bumps,
         }
     }
 }
 
 /// A user density seen from a [`Frame`]: φ_local(p) = φ(p + o), and Φ_local(p) = Φ(p + o) is an
 /// x-antiderivative of it.
-#[derive(Clone, Copy)]
+#[derive(Clone)]
 pub struct FrameDensity<'a> {
     frame: Frame,
     density: &'a dyn Density,
+    /// The density's Gaussian features in local coordinates, where the quadrature places its
+    /// cuts.
+    bumps: Vec<GaussianBump>,
 }
 
 impl Density for FrameDensity<'_> {
@@ -101,5 +113,17 @@ impl Density for FrameDensity<'_> {
     }
     fn constant(&self) -> Option<f64> {
         self.density.constant()
+    }
+    fn scale(&self) -> f64 {
+        self.density.scale()
+    }
+    fn scaled_value(&self, q: [f64; 2]) -> f64 {
+        self.density.scaled_value(self.frame.to_user(q))
+    }
+    fn scaled_x_antiderivative(&self, q: [f64; 2]) -> f64 {
+        self.density.scaled_x_antiderivative(self.frame.to_user(q))
+    }
+    fn bumps(&self) -> &[GaussianBump] {
+        &self.bumps
     }
 }

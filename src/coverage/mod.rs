@@ -12,6 +12,7 @@ mod invariants;
 pub mod local;
 pub mod loops;
 pub mod partition;
+pub mod quadrature;
 pub mod quality;
 pub mod region;
 pub mod swarm;

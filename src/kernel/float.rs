@@ -15,7 +15,6 @@ use super::orientation::HorizontalTangents;
 use super::param::{Param, angle_to_key, key_of_t};
 use super::polys::{self, ellipse_on_line, quartic};
 use super::quartic::{cubic_largest_root, float_real_roots};
-use super::refine::{self, RefinedParam};
 use super::traits::ConicKernel;
 use super::{SamplePoint, checked_sample};
 use std::cmp::Ordering;
@@ -252,11 +251,6 @@ impl ConicKernel for FloatKernel {
             Curve::Segment(s) => polys::line(s, &p),
         };
         Ok(side_from_sign(of, sign(v)))
-    }
-
-    fn refine(&self, on: &Ellipse, other: &Curve, p: &Param) -> RefinedParam {
-        // Its parameters are single keys: refinement takes them as they are.
-        refine::refine(on, other, p)
     }
 
     fn horizontal_tangents(&self, e: &Ellipse) -> HorizontalTangents {

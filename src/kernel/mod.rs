@@ -245,10 +245,6 @@ impl ConicKernel for Kernel {
         ))
     }
 
-    fn refine(&self, on: &Ellipse, other: &Curve, p: &Param) -> RefinedParam {
-        refine::refine(on, other, p)
-    }
-
     fn horizontal_tangents(&self, e: &Ellipse) -> HorizontalTangents {
         HorizontalTangents::of(e)
     }

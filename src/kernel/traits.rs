@@ -13,7 +13,7 @@ use super::counters::Counters;
 use super::curve::{Curve, CurveError, Ellipse, Segment};
 use super::intersect::{EllipseIntersection, SegmentIntersection, Side};
 use super::orientation::{self, Heading, HorizontalTangents};
-use super::refine::RefinedParam;
+use super::refine::{self, RefinedParam};
 use super::{Param, Sample, SamplePoint};
 use std::cmp::Ordering;
 
@@ -103,7 +103,19 @@ pub trait ConicKernel: Sync {
     /// assert!((r.angle - std::f64::consts::FRAC_PI_3).abs() < 4e-16);
     /// assert!((r.cos_sin[0] - 0.5).abs() < 2e-16);
     /// ```
-    fn refine(&self, on: &Ellipse, other: &Curve, p: &Param) -> RefinedParam;
+    ///
+    /// Both kernels share this construction: it works on `f64` keys inside the parameter's
+    /// enclosure (a plain kernel's is a single key, taken as it is).
+    fn refine(&self, on: &Ellipse, other: &Curve, p: &Param) -> RefinedParam {
+        refine::refine(on, other, p)
+    }
+
+    /// The parameter `p` of ellipse `on` at a common point already refined on another ellipse
+    /// `from` to `u_from` = (cos, sin) there: the same point seen from `on`, kept inside `p`'s
+    /// enclosure, so every ellipse through a vertex integrates up to one point.
+    fn project(&self, on: &Ellipse, from: &Ellipse, u_from: [f64; 2], p: &Param) -> RefinedParam {
+        refine::project(on, from, u_from, p)
+    }
 
     /// The horizontal-tangent points of `e` (its east and west points), prepared for comparison
     /// with the parameters of its vertices.
