@@ -372,6 +372,25 @@ fn float_kernel_errs_on_degenerate_fixtures() {
 }
 
 #[test]
+fn float_kernel_gets_degenerate_arrangements_wrong() {
+    // `ptzcov bench` reports this: the certified kernel builds every degenerate arrangement with
+    // the fixtures' number of vertices; plain f64 gets some vertex or face counts wrong.
+    use ptzcov::benchmark::kernels::{counts, degenerate_cases, wrong_cases};
+    let cases = degenerate_cases().expect("the shipped fixtures");
+    let reference: Vec<_> = cases
+        .iter()
+        .map(|c| counts(&Kernel::new(), &c.ellipses))
+        .collect();
+    assert_eq!(
+        wrong_cases(&Kernel::new(), &cases, &reference),
+        Vec::<String>::new()
+    );
+    let wrong = wrong_cases(&FloatKernel::new(), &cases, &reference);
+    eprintln!("float kernel: {} of {} wrong: {wrong:?}", wrong.len(), cases.len());
+    assert!(wrong.iter().any(|n| n == "tiny_circles_1e-300"), "{wrong:?}");
+}
+
+#[test]
 fn float_kernel_agrees_on_generic_pairs() {
     // Away from degeneracy plain f64 is right: the same relation and number of points on at
     // least 99 % of seeded random pairs, which is what makes it a fair baseline.

@@ -51,6 +51,23 @@ fn table(r: &Report) -> String {
             b.rel_error
         );
     }
+    let _ = writeln!(
+        t,
+        "{:<22} {:>12} {:>16} {:>16}",
+        "kernel", "pair (ns)", "arr. 1000 (s)", "wrong / cases"
+    );
+    for k in &r.kernels {
+        let _ = writeln!(
+            t,
+            "{:<22} {:>12.0} {:>16.6} {:>9} / {:<5} {}",
+            k.kernel,
+            k.pair_ns,
+            k.arrangement_1000_seconds,
+            k.wrong.len(),
+            k.degenerate_arrangements,
+            k.wrong.join(" ")
+        );
+    }
     t
 }
 
@@ -67,7 +84,7 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
             super::load(&data.join(file))?.swarm,
         ));
     }
-    let report = quick(&cases);
+    let report = quick(&cases).map_err(|e| Failure::bad_input(vec![e]))?;
     super::print(&if args.json {
         super::to_json(&report)?
     } else {

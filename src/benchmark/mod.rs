@@ -1,12 +1,17 @@
 //! Quick timings for scripts (`ptzcov bench --json`): medians of repeated runs of the kernel, the
 //! arrangement, the full control step, and the paper's polygon-clipping method on the same
-//! scenarios. The criterion benchmarks in `benches/` measure the same workloads more carefully.
+//! scenarios; and the plain floating-point kernel next to the certified one ([`kernels`]). The
+//! criterion benchmarks in `benches/` measure the same workloads more carefully.
+
+pub mod fixtures;
+pub mod kernels;
 
 use crate::arrangement::Arrangement;
 use crate::arrangement::candidates::overlapping_pairs;
 use crate::coverage::baseline::polygon_partition;
 use crate::coverage::{Partition, Swarm, gradient};
-use crate::kernel::{ConicKernel, Ellipse, Kernel, Predicate};
+use crate::kernel::{ConicKernel, Ellipse, FloatKernel, Kernel, Predicate};
+use kernels::KernelReport;
 use crate::workload::{random_ellipses, random_swarm};
 use serde::Serialize;
 use std::hint::black_box;
@@ -49,6 +54,9 @@ pub struct Report {
     pub polygon_baseline: Vec<Baseline>,
     /// Fraction of random ellipse pairs that needed the exact path.
     pub exact_fallback_fraction: f64,
+    /// The certified and the plain floating-point kernel on the same random pairs, the same
+    /// 1000-ellipse arrangement and the degenerate arrangements.
+    pub kernels: Vec<KernelReport>,
 }
 
 /// The median of `reps` timings of `f` (at least one run, and at least `min_seconds` in all).
@@ -85,8 +93,9 @@ pub fn random_pairs(ellipses: usize, seed: u64) -> Vec<(Ellipse, Ellipse)> {
         .collect()
 }
 
-/// Runs the quick benchmarks on `case_studies` (name and swarm); about 20 s in release.
-pub fn quick(case_studies: &[(String, Swarm)]) -> Report {
+/// Runs the quick benchmarks on `case_studies` (name and swarm); about 25 s in release. An error
+/// if the degenerate fixtures cannot be read.
+pub fn quick(case_studies: &[(String, Swarm)]) -> Result<Report, String> {
     let pairs = random_pairs(1000, 7);
     let k = Kernel::new();
     let per_batch = median_seconds(15, 0.5, || {
@@ -152,11 +161,22 @@ pub fn quick(case_studies: &[(String, Swarm)]) -> Report {
             });
         }
     }
-    Report {
+    let cases = kernels::degenerate_cases()?;
+    let reference: Vec<_> = cases
+        .iter()
+        .map(|c| kernels::counts(&Kernel::new(), &c.ellipses))
+        .collect();
+    let input: Vec<_> = random_ellipses(1000, 1).into_iter().zip(0..).collect();
+    let kernels = vec![
+        kernels::measure(&Kernel::new(), &pairs, &input, &cases, &reference),
+        kernels::measure(&FloatKernel::new(), &pairs, &input, &cases, &reference),
+    ];
+    Ok(Report {
         kernel_pair_ns,
         arrangement,
         step: step_timings,
         polygon_baseline,
         exact_fallback_fraction,
-    }
+        kernels,
+    })
 }
