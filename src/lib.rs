@@ -30,8 +30,28 @@
 //! | [`sim`] | the simulator: u = K·∇H with the constraints kept, fixed or monotone steps | eqs. (7)–(11), (18)–(22) |
 //! | [`plot`], [`plot::partition`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t) | Figs. 2–5 |
 //! | [`io`], [`io::output`] | scenario and ellipse-list files, a run's files, outputs written all or nothing | — |
-//! | [`cli`] | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
-//! | [`benchmark`], [`workload`] | quick timings and the seeded benchmark workloads | — |
+//! | `cli` (feature `cli`, on by default; not public API) | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
+//! | `benchmark` (feature `cli`), `workload` (not public API) | quick timings, the plain kernel against the certified one, the degenerate fixtures' reader; the seeded benchmark workloads | — |
+//!
+//! ## Using the library
+//!
+//! The types a user needs are re-exported here: load a [`Scenario`], build the [`Partition`] of
+//! its [`Swarm`] with a [`Kernel`] (any [`ConicKernel`]; [`FloatKernel`] shows what exactness
+//! buys), read H ([`Partition::objective`]) and [`gradient`], or [`simulate`] a run. `examples/`
+//! has one program per use (`cargo run --example NAME`); ARCHITECTURE.md explains the layers.
+//!
+//! ```
+//! use ptzcov::{ConicKernel, Kernel, Partition};
+//! let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_II.json");
+//! let scenario = ptzcov::io::load_scenario(&path).unwrap();
+//! let kernel = Kernel::new();
+//! let p = Partition::new(&scenario.swarm, &kernel);
+//! assert!(p.objective() > 0.0);
+//! assert_eq!(p.check(&kernel), Ok(()));
+//! let g = ptzcov::gradient(&p, &scenario.swarm);
+//! assert_eq!(g.len(), scenario.swarm.agents.len());
+//! assert!(kernel.counters().filter(ptzcov::kernel::Predicate::Pair) > 0);
+//! ```
 //!
 //! ## Equation numbers
 //!
@@ -47,7 +67,11 @@
 #![deny(missing_docs)]
 
 pub mod arrangement;
+#[cfg(feature = "cli")]
+#[doc(hidden)]
 pub mod benchmark;
+#[cfg(feature = "cli")]
+#[doc(hidden)]
 pub mod cli;
 pub mod coverage;
 pub mod io;
@@ -55,4 +79,14 @@ pub mod kernel;
 pub mod plot;
 pub mod scenario;
 pub mod sim;
+#[doc(hidden)]
 pub mod workload;
+
+pub use arrangement::Arrangement;
+pub use coverage::{
+    AgentGradient, AgentLimits, AgentState, CameraMode, Density, Partition, Region, Swarm,
+    gradient,
+};
+pub use kernel::{ConicKernel, Ellipse, FloatKernel, Kernel};
+pub use scenario::{Scenario, ScenarioError};
+pub use sim::{Run, Settings, simulate};

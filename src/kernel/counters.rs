@@ -51,7 +51,7 @@ const KINDS: usize = Predicate::ALL.len();
 /// A snapshot of a kernel's counters.
 ///
 /// ```
-/// use ptzcov::kernel::{Ellipse, Kernel, Path, Predicate};
+/// use ptzcov::kernel::{ConicKernel, Ellipse, Kernel, Path, Predicate};
 /// let k = Kernel::new();
 /// let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
 /// let b = Ellipse::from_axes([2.0, 0.0], 1.0, 1.0, 0.0).unwrap(); // tangent: exact

@@ -68,7 +68,6 @@ struct TangentPoint {
 /// The east and west points of an ellipse (see the module documentation), prepared for exact
 /// comparison with the parameters of its vertices.
 ///
-/// ```
 /// Made by [`ConicKernel::horizontal_tangents`](super::ConicKernel::horizontal_tangents) and
 /// read by its `heading` and `passes`.
 #[derive(Debug, Clone)]
