@@ -118,17 +118,17 @@ fn assert_report_consistent(report: &Value, swarm: &Swarm, masses: bool) {
     assert_eq!(report["region_area"], json!(swarm.region.area()));
     let pieces = p.cell_pieces(&p.loops(&Kernel::new()));
     for (i, a) in agents.iter().enumerate() {
-        assert_eq!(a["cell_area"], json!(p.cell_area[i]));
+        assert_eq!(a["cell_area"], json!(p.cell_area()[i]));
         assert_eq!(a["cell_pieces"], json!(pieces[i]));
     }
     let arr = &report["arrangement"];
     assert_eq!(keys(arr), ["counters", "edges", "faces", "vertices"]);
-    assert_eq!(arr["vertices"], json!(p.arrangement.vertices.len()));
-    assert_eq!(arr["edges"], json!(p.arrangement.edges.len()));
-    assert_eq!(arr["faces"], json!(p.arrangement.face_count()));
+    assert_eq!(arr["vertices"], json!(p.arrangement().vertices().len()));
+    assert_eq!(arr["edges"], json!(p.arrangement().edges().len()));
+    assert_eq!(arr["faces"], json!(p.arrangement().face_count()));
     assert_eq!(
         arr["counters"],
-        serde_json::to_value(p.counters).expect("counters")
+        serde_json::to_value(p.counters()).expect("counters")
     );
 }
 
@@ -243,7 +243,7 @@ fn off_ellipse(p: [f64; 2], c: [f64; 2], rx: f64, ry: f64, degrees: f64) -> f64 
 /// arrangement's vertex, whose ends lie on the half-edge's ellipse as the command's radii and
 /// rotation describe it about the ellipse's centre, with the half-edge's direction and span.
 fn assert_path_matches(d: &str, p: &Partition, kernel: &Kernel, canvas: &SvgCanvas, label: Label) {
-    let arr = &p.arrangement;
+    let arr = &p.arrangement();
     let loops: Vec<_> = p
         .loops(kernel)
         .into_iter()
@@ -253,7 +253,7 @@ fn assert_path_matches(d: &str, p: &Partition, kernel: &Kernel, canvas: &SvgCanv
     assert_eq!(subs.len(), loops.len(), "{label:?}: one subpath per loop");
     let near = |got: [f64; 2], v: Option<usize>| {
         let Some(v) = v else { return };
-        let want = canvas.to_screen(arr.vertices[v].point);
+        let want = canvas.to_screen(arr.vertices()[v].point());
         assert!(
             (got[0] - want[0]).abs() < 6e-4 && (got[1] - want[1]).abs() < 6e-4,
             "{label:?}: {got:?} is not vertex {v} at {want:?}"
@@ -261,30 +261,30 @@ fn assert_path_matches(d: &str, p: &Partition, kernel: &Kernel, canvas: &SvgCanv
     };
     for (sub, l) in subs.iter().zip(&loops) {
         let mut at = end_point(&sub[0]);
-        let first = &arr.edges[l.half_edges[0].edge];
+        let first = &arr.edges()[l.half_edges[0].edge];
         near(
             at,
             if l.half_edges[0].forward {
-                first.from
+                first.from()
             } else {
-                first.to
+                first.to()
             },
         );
         let mut cmds = sub[1..].iter();
         for &h in &l.half_edges {
-            let e = &arr.edges[h.edge];
+            let e = &arr.edges()[h.edge];
             let (span, split) = (
-                e.end - e.start,
-                e.end - e.start >= 2.0 * PI - FULL_TURN_MARGIN,
+                e.end() - e.start(),
+                e.end() - e.start() >= 2.0 * PI - FULL_TURN_MARGIN,
             );
-            let parts = match arr.curves[e.curve].curve {
+            let parts = match arr.curves()[e.curve()].curve() {
                 Curve::Segment(_) => 1,
                 Curve::Ellipse(_) if split => 2,
                 Curve::Ellipse(_) => 1,
             };
             for _ in 0..parts {
                 let cmd = cmds.next().expect("a command per piece");
-                match (arr.curves[e.curve].curve, &cmd.1[..]) {
+                match (arr.curves()[e.curve()].curve(), &cmd.1[..]) {
                     (Curve::Segment(_), _) => assert_eq!(cmd.0, 'L'),
                     (Curve::Ellipse(el), &[rx, ry, degrees, large, sweep, x, y]) => {
                         assert_eq!(cmd.0, 'A');
@@ -301,7 +301,7 @@ fn assert_path_matches(d: &str, p: &Partition, kernel: &Kernel, canvas: &SvgCanv
                 }
                 at = end_point(cmd);
             }
-            near(at, if h.forward { e.to } else { e.from });
+            near(at, if h.forward { e.to() } else { e.from() });
         }
         assert!(cmds.next().is_none(), "{label:?}: no command left over");
     }
@@ -321,7 +321,7 @@ fn svg_paths_are_the_partition_exactly() {
         let p = Partition::new(&swarm, &kernel);
         let canvas = SvgCanvas::new(frame(&swarm), WIDTH_PX).unwrap();
         let cells: Vec<usize> = (0..swarm.agents.len())
-            .filter(|&i| p.cell_area[i] > 0.0)
+            .filter(|&i| p.cell_area()[i] > 0.0)
             .collect();
         let cell_paths = paths_filled(&svg, CELL_FILL);
         assert_eq!(
@@ -334,13 +334,13 @@ fn svg_paths_are_the_partition_exactly() {
             assert_path_matches(d, &p, &kernel, &canvas, Label::Cell(i));
         }
         let common_paths = paths_filled(&svg, COMMON_FILL);
-        assert_eq!(common_paths.len(), p.common.len());
+        assert_eq!(common_paths.len(), p.common().len());
         for (k, d) in common_paths.iter().enumerate() {
             assert_path_matches(d, &p, &kernel, &canvas, Label::Common(k));
         }
         assert_eq!(
             svg.matches(r#"fill-rule="evenodd""#).count(),
-            cells.len() + p.common.len()
+            cells.len() + p.common().len()
         );
         let guaranteed = swarm.guaranteed_ellipses().iter().flatten().count();
         let dashed: Vec<&str> = svg

@@ -48,20 +48,20 @@ fn note(p: &Partition, seen: &mut Seen) {
     let pieces = p.cell_pieces(&loops);
     seen.split += pieces.iter().filter(|&&n| n >= 2).count();
     seen.empty += (0..pieces.len())
-        .filter(|&i| pieces[i] == 0 && p.curve_of_agent[i].is_some())
+        .filter(|&i| pieces[i] == 0 && p.curve_of_agent()[i].is_some())
         .count();
     seen.on_boundary += p
-        .arrangement
-        .edges
+        .arrangement()
+        .edges()
         .iter()
-        .zip(&p.sides)
-        .filter(|(e, s)| e.placement == Placement::Boundary && matches!(s[0], Label::Cell(_)))
+        .zip(p.sides())
+        .filter(|(e, s)| e.placement() == Placement::Boundary && matches!(s[0], Label::Cell(_)))
         .count();
     seen.outside += p
-        .arrangement
-        .edges
+        .arrangement()
+        .edges()
         .iter()
-        .filter(|e| e.placement == Placement::Outside)
+        .filter(|e| e.placement() == Placement::Outside)
         .count();
 }
 
@@ -153,7 +153,7 @@ fn one_sided_derivatives_at_ties() {
     let s = tied_swarm();
     let p = Partition::new(&s, &Kernel::new());
     assert!(
-        !p.common.is_empty() && p.common_area[0] > 0.01,
+        !p.common().is_empty() && p.common_area()[0] > 0.01,
         "the two agents tie over a common region"
     );
     let g = gradient(&p, &s);
@@ -246,7 +246,7 @@ fn distributed_equals_centralized() {
                 local, views[i],
                 "one agent's view and all views at once agree"
             );
-            assert!((local.cell_area - p.cell_area[i]).abs() <= 1e-12);
+            assert!((local.cell_area - p.cell_area()[i]).abs() <= 1e-12);
             for c in 0..6 {
                 let (a, b) = (local.gradient.value[c], central[i].value[c]);
                 assert!(
@@ -291,21 +291,21 @@ fn paper_formula_misses_arcs_bordering_common_regions() {
         CameraMode::Ptz,
     );
     let p = Partition::new(&s, &Kernel::new());
-    assert_eq!(p.common.len(), 1, "j and k tie");
+    assert_eq!(p.common().len(), 1, "j and k tie");
     let g = gradient(&p, &s)[0];
     // The contribution of agent 0's arcs whose outside is the common region of j and k.
-    let arr = &p.arrangement;
-    let c = p.curve_of_agent[0].unwrap();
-    let Curve::Ellipse(e) = arr.curves[c].curve else {
+    let arr = &p.arrangement();
+    let c = p.curve_of_agent()[0].unwrap();
+    let Curve::Ellipse(e) = arr.curves()[c].curve() else {
         unreachable!()
     };
     let vel = BoundaryVelocity::of(&s.agents[0].state, limits.r);
     let mut missing = [0.0; 6];
-    for &ed in &arr.curves[c].edges {
-        if let (Label::Cell(0), Label::Common(l)) = (p.sides[ed][0], p.sides[ed][1]) {
-            let flux = arc_flux(&e, &vel, &arr.edges[ed].span());
+    for &ed in arr.curves()[c].edges() {
+        if let (Label::Cell(0), Label::Common(l)) = (p.sides()[ed][0], p.sides()[ed][1]) {
+            let flux = arc_flux(&e, &vel, &arr.edges()[ed].span());
             for (m, f) in missing.iter_mut().zip(flux) {
-                *m += (p.quality[0] - p.common[l].quality) * f;
+                *m += (p.quality()[0] - p.common()[l].quality) * f;
             }
         }
     }
@@ -338,8 +338,8 @@ fn guaranteed_axes_derivative_is_a_over_z() {
         CameraMode::Ptz,
     );
     let p = Partition::new(&s, &Kernel::new());
-    let arr = &p.arrangement;
-    let Curve::Ellipse(e) = arr.curves[0].curve else {
+    let arr = &p.arrangement();
+    let Curve::Ellipse(e) = arr.curves()[0].curve() else {
         unreachable!()
     };
     let right = BoundaryVelocity::of(&state, limits.r);
@@ -354,7 +354,7 @@ fn guaranteed_axes_derivative_is_a_over_z() {
     let tau = 2.0 * std::f64::consts::PI;
     let fz = s.quality_gradient(0)[0];
     let with = |v: &BoundaryVelocity| {
-        p.quality[0] * arc_flux(&e, v, &ArcSpan::new(0.0, tau))[2] + fz * p.cell_area[0]
+        p.quality()[0] * arc_flux(&e, v, &ArcSpan::new(0.0, tau))[2] + fz * p.cell_area()[0]
     };
     let num = richardson(&along(&s, 0, 2), 1e-3, 0).value;
     assert_matches(with(&right), num, "a/z");

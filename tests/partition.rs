@@ -34,11 +34,11 @@ fn close(a: f64, b: f64, tol: f64) -> bool {
 /// formula, labels around every vertex, areas adding up, loops closed, with turning number ±1
 /// agreeing with their orientation and area), and the area identity to 10⁻¹² relative.
 fn assert_consistent(p: &Partition) {
-    let total = p.covered_area() + p.neutral_area;
+    let total = p.covered_area() + p.neutral_area();
     assert!(
-        close(total, p.region_area, 1e-12),
+        close(total, p.region_area(), 1e-12),
         "area identity: {total} vs {}",
-        p.region_area
+        p.region_area()
     );
     if let Err(e) = p.check(&Kernel::new()) {
         panic!("{e}");
@@ -52,8 +52,8 @@ fn assert_consistent(p: &Partition) {
 fn one_ellipse_inside_omega() {
     let e = Ellipse::from_axes([2.0, 2.0], 1.5, 0.75, 0.3).unwrap();
     let p = part(&square(4.0), &[Some(e)], &[0.8]);
-    assert!(close(p.cell_area[0], PI * e.det(), 1e-14));
-    assert!(close(p.cell_area[0], PI * 1.5 * 0.75, 1e-14));
+    assert!(close(p.cell_area()[0], PI * e.det(), 1e-14));
+    assert!(close(p.cell_area()[0], PI * 1.5 * 0.75, 1e-14));
     assert!(close(p.objective(), 0.8 * PI * 1.5 * 0.75, 1e-14));
     assert_consistent(&p);
 }
@@ -62,15 +62,15 @@ fn one_ellipse_inside_omega() {
 fn identical_circles_equal_and_unequal_quality() {
     let c = circle([2.0, 2.0], 1.0);
     let eq = part(&square(4.0), &[c, c], &[0.5, 0.5]);
-    assert_eq!(eq.common.len(), 1);
-    assert_eq!(eq.common[0].agents, vec![0, 1]);
-    assert!(close(eq.common_area[0], PI, 1e-14));
-    assert_eq!(eq.cell_area, vec![0.0, 0.0]);
+    assert_eq!(eq.common().len(), 1);
+    assert_eq!(eq.common()[0].agents, vec![0, 1]);
+    assert!(close(eq.common_area()[0], PI, 1e-14));
+    assert_eq!(eq.cell_area(), vec![0.0, 0.0]);
     assert!(close(eq.objective(), 0.5 * PI, 1e-14));
     assert_consistent(&eq);
     let ne = part(&square(4.0), &[c, c], &[0.4, 0.6]);
-    assert!(ne.common.is_empty());
-    assert!(close(ne.cell_area[1], PI, 1e-14) && ne.cell_area[0] == 0.0);
+    assert!(ne.common().is_empty());
+    assert!(close(ne.cell_area()[1], PI, 1e-14) && ne.cell_area()[0] == 0.0);
     assert_eq!(ne.cell_pieces(&ne.loops(&Kernel::new())), vec![0, 1]);
     assert_consistent(&ne);
 }
@@ -82,7 +82,7 @@ fn circle_cut_by_an_edge() {
     let (d, r) = (0.5, 1.0);
     let p = part(&square(4.0), &[circle([2.0, d], r)], &[1.0]);
     let cut = r * r * (d / r).acos() - d * (r * r - d * d).sqrt();
-    assert!(close(p.cell_area[0], PI * r * r - cut, 1e-14));
+    assert!(close(p.cell_area()[0], PI * r * r - cut, 1e-14));
     assert_consistent(&p);
 }
 
@@ -94,10 +94,10 @@ fn two_circles_lens() {
         - 0.5 * ((-d + r1 + r2) * (d + r1 - r2) * (d - r1 + r2) * (d + r1 + r2)).sqrt();
     let es = [circle([1.5, 2.0], r1), circle([1.5 + d, 2.0], r2)];
     let p = part(&square(4.0), &es, &[0.9, 0.3]);
-    assert!(close(p.cell_area[0], PI * r1 * r1, 1e-14));
-    assert!(close(p.cell_area[1], PI * r2 * r2 - lens, 1e-13));
+    assert!(close(p.cell_area()[0], PI * r1 * r1, 1e-14));
+    assert!(close(p.cell_area()[1], PI * r2 * r2 - lens, 1e-13));
     let q = part(&square(4.0), &es, &[0.3, 0.3]);
-    assert!(close(q.common_area[0], lens, 1e-13));
+    assert!(close(q.common_area()[0], lens, 1e-13));
     assert_consistent(&p);
     assert_consistent(&q);
 }
@@ -195,10 +195,10 @@ fn nested_hole_and_dominated_cell() {
         loops.iter().any(|l| l.label == Label::Cell(0) && !l.outer),
         "a hole in W_0"
     );
-    assert!(close(p.cell_area[0], PI * (1.5 - 0.25), 1e-13));
+    assert!(close(p.cell_area()[0], PI * (1.5 - 0.25), 1e-13));
     // The worse small region is fully dominated: an empty cell.
     let q = part(&square(4.0), &[big, small], &[0.9, 0.3]);
-    assert_eq!(q.cell_area[1], 0.0);
+    assert_eq!(q.cell_area()[1], 0.0);
     assert_eq!(q.cell_pieces(&q.loops(&Kernel::new())), vec![1, 0]);
     assert_consistent(&p);
     assert_consistent(&q);
@@ -226,7 +226,7 @@ fn tangent_configurations() {
     let big = circle([2.0, 2.0], 1.0);
     let inner = circle([2.5, 2.0], 0.5);
     let p = part(&square(4.0), &[big, inner], &[0.2, 0.8]);
-    assert!(close(p.cell_area[0], PI * 0.75, 1e-13));
+    assert!(close(p.cell_area()[0], PI * 0.75, 1e-13));
     assert_eq!(p.cell_pieces(&p.loops(&k)), vec![1, 1]);
     assert_consistent(&p);
     // Externally tangent circles: the neutral region touches itself at the contact.
@@ -235,7 +235,7 @@ fn tangent_configurations() {
         &[circle([1.0, 2.0], 1.0), circle([3.0, 2.0], 1.0)],
         &[0.5, 0.6],
     );
-    assert!(close(q.cell_area[0], PI, 1e-14) && close(q.cell_area[1], PI, 1e-14));
+    assert!(close(q.cell_area()[0], PI, 1e-14) && close(q.cell_area()[1], PI, 1e-14));
     assert_eq!(q.cell_pieces(&q.loops(&k)), vec![1, 1]);
     assert_consistent(&q);
     // Two better circles externally tangent inside a worse one: the worse cell touches itself.
@@ -248,7 +248,7 @@ fn tangent_configurations() {
         ],
         &[0.1, 0.9, 0.8],
     );
-    assert!(close(r.cell_area[0], PI * (2.25 - 0.5), 1e-13));
+    assert!(close(r.cell_area()[0], PI * (2.25 - 0.5), 1e-13));
     assert_eq!(r.cell_pieces(&r.loops(&k)), vec![1, 1, 1]);
     assert_consistent(&r);
 }
@@ -273,10 +273,10 @@ fn through_a_vertex_and_tangent_to_an_edge() {
     let omega = square(8.0);
     let p = part(&omega, &[c], &[1.0]);
     let mart = martinez_h(&omega, &[c], &[1.0], 4096);
-    assert!((p.cell_area[0] - mart).abs() < 25.0 * 2.0 * PI.powi(3) / 3.0 / 4096f64.powi(2) * 2.0);
+    assert!((p.cell_area()[0] - mart).abs() < 25.0 * 2.0 * PI.powi(3) / 3.0 / 4096f64.powi(2) * 2.0);
     assert_consistent(&p);
     assert!(
-        p.counters.exact(ptzcov::kernel::Predicate::Segment) > 0,
+        p.counters().exact(ptzcov::kernel::Predicate::Segment) > 0,
         "the vertex and the tangency need the exact path"
     );
 }
@@ -288,9 +288,9 @@ fn containing_and_outside_omega() {
         &[circle([1.0, 1.0], 5.0), circle([10.0, 10.0], 1.0)],
         &[0.5, 0.9],
     );
-    assert!(close(p.cell_area[0], 4.0, 1e-14));
-    assert_eq!(p.cell_area[1], 0.0);
-    assert!(p.neutral_area.abs() < 1e-14);
+    assert!(close(p.cell_area()[0], 4.0, 1e-14));
+    assert_eq!(p.cell_area()[1], 0.0);
+    assert!(p.neutral_area().abs() < 1e-14);
     assert_eq!(p.cell_pieces(&p.loops(&Kernel::new())), vec![1, 0]);
     assert_consistent(&p);
 }
@@ -312,10 +312,10 @@ fn three_through_one_point() {
     let q = [0.3, 0.6, 0.45];
     let p = part(&omega, &es, &q);
     assert_eq!(
-        p.arrangement
-            .vertices
+        p.arrangement()
+            .vertices()
             .iter()
-            .filter(|v| (v.point[0] - 2.0).hypot(v.point[1] - 2.0) < 1e-12)
+            .filter(|v| (v.point()[0] - 2.0).hypot(v.point()[1] - 2.0) < 1e-12)
             .count(),
         1
     );
@@ -343,7 +343,7 @@ proptest! {
         let q = Partition::new(&permuted(&swarm, &perm), &Kernel::new());
         prop_assert!(close(p.objective(), q.objective(), 1e-12));
         for (k, &i) in perm.iter().enumerate() {
-            prop_assert!(close(p.cell_area[i], q.cell_area[k], 1e-12));
+            prop_assert!(close(p.cell_area()[i], q.cell_area()[k], 1e-12));
         }
     }
 }
@@ -365,9 +365,9 @@ fn gaussian_mixture_integrals_match_closed_forms() {
     let p = Partition::build(&square(4.0), &[circle([2.0, 2.0], r)], vec![1.0], &d, &k);
     let expect = base * PI * r * r + w * 2.0 * PI * s * s * (1.0 - (-r * r / (2.0 * s * s)).exp());
     assert!(
-        close(p.cell_mass[0], expect, 1e-11),
+        close(p.cell_mass()[0], expect, 1e-11),
         "{} vs {expect}",
-        p.cell_mass[0]
+        p.cell_mass()[0]
     );
     // Anisotropic bumps over a square Ω covered entirely: products of erf differences.
     let bumps = vec![
@@ -397,9 +397,9 @@ fn gaussian_mixture_integrals_match_closed_forms() {
             .map(|b| b.weight * axis(b.mean[0], b.sigma[0]) * axis(b.mean[1], b.sigma[1]))
             .sum::<f64>();
     assert!(
-        close(p.cell_mass[0], expect, 1e-11),
+        close(p.cell_mass()[0], expect, 1e-11),
         "{} vs {expect}",
-        p.cell_mass[0]
+        p.cell_mass()[0]
     );
     assert!(close(p.objective(), expect, 1e-11));
 }
@@ -530,21 +530,21 @@ fn same_partition(a: &Swarm, b: &Swarm) -> Result<(), String> {
     let k = Kernel::new();
     let (p, q) = (Partition::new(a, &k), Partition::new(b, &k));
     let near = |x: f64, y: f64, scale: f64| (x - y).abs() <= 1e-12 * scale.max(f64::MIN_POSITIVE);
-    let omega = p.region_area;
+    let omega = p.region_area();
     let fails = [
         ("H", near(p.objective(), q.objective(), p.objective())),
-        ("|Ω|", near(p.region_area, q.region_area, omega)),
-        ("|O|", near(p.neutral_area, q.neutral_area, omega)),
-        ("commons", p.common.len() == q.common.len()),
+        ("|Ω|", near(p.region_area(), q.region_area(), omega)),
+        ("|O|", near(p.neutral_area(), q.neutral_area(), omega)),
+        ("commons", p.common().len() == q.common().len()),
     ];
     if let Some((what, _)) = fails.iter().find(|f| !f.1) {
         return Err(format!("{what} differs"));
     }
     for (x, y) in p
-        .cell_area
+        .cell_area()
         .iter()
-        .zip(&q.cell_area)
-        .chain(p.common_area.iter().zip(&q.common_area))
+        .zip(q.cell_area())
+        .chain(p.common_area().iter().zip(q.common_area()))
     {
         if !near(*x, *y, omega) {
             return Err(format!("area {x} vs {y}"));
@@ -615,12 +615,12 @@ proptest! {
             .map(|e| 2.0 * PI * e.matrix().iter().flatten().map(|v| v.abs()).sum::<f64>())
             .sum::<f64>()
             + s.region.edges().iter().map(|e| (e.end()[0] - e.start()[0]).hypot(e.end()[1] - e.start()[1])).sum::<f64>();
-        let bound = 8.0 * delta * perimeters + 1e-12 * p.region_area;
-        for (x, y) in p.cell_area.iter().zip(&q.cell_area) {
+        let bound = 8.0 * delta * perimeters + 1e-12 * p.region_area();
+        for (x, y) in p.cell_area().iter().zip(q.cell_area()) {
             prop_assert!((x - y).abs() <= bound, "{} vs {} (bound {})", x, y, bound);
         }
-        prop_assert!((p.neutral_area - q.neutral_area).abs() <= bound);
-        let fmax = p.quality.iter().fold(0.0f64, |m, f| m.max(*f));
+        prop_assert!((p.neutral_area() - q.neutral_area()).abs() <= bound);
+        let fmax = p.quality().iter().fold(0.0f64, |m, f| m.max(*f));
         prop_assert!((p.objective() - q.objective()).abs() <= 2.0 * fmax * bound);
     }
 
@@ -657,17 +657,17 @@ proptest! {
         for (i, e) in es.iter().enumerate() {
             let Some(e) = e else { continue };
             let full = PI * e.det();
-            prop_assert!(part.cell_area[i] >= -1e-13 * full, "agent {}: {}", i, part.cell_area[i]);
+            prop_assert!(part.cell_area()[i] >= -1e-13 * full, "agent {}: {}", i, part.cell_area()[i]);
             let alone = (0..es.len()).all(|j| j == i || boxes[j].is_none_or(|b| !meets(&b, &e.bbox())));
             if alone {
                 let exact = ellipse_polygon_area_f64(e.center(), e.matrix(), omega.vertices());
                 prop_assert!(
-                    (part.cell_area[i] - exact).abs() <= 1e-11 * full,
-                    "agent {} at scale {}: {} vs exact {}", i, scale, part.cell_area[i], exact
+                    (part.cell_area()[i] - exact).abs() <= 1e-11 * full,
+                    "agent {} at scale {}: {} vs exact {}", i, scale, part.cell_area()[i], exact
                 );
             }
         }
-        prop_assert!(part.neutral_area >= -1e-12 * part.region_area);
+        prop_assert!(part.neutral_area() >= -1e-12 * part.region_area());
     }
 }
 
@@ -708,10 +708,10 @@ fn densities_see_user_coordinates_in_a_translated_frame() {
         let mut t = snapped_translate(&s, by);
         t.density = mixture(by);
         let q = Partition::new(&t, &k);
-        assert_ne!(q.frame.origin(), [0.0, 0.0]);
+        assert_ne!(q.frame().origin(), [0.0, 0.0]);
         let rel = |a: f64, b: f64| (a - b).abs() / b.abs().max(1e-300);
         assert!(rel(q.objective(), p.objective()) < 1e-9, "{by:?}");
-        for (a, b) in q.cell_mass.iter().zip(&p.cell_mass) {
+        for (a, b) in q.cell_mass().iter().zip(p.cell_mass()) {
             assert!((a - b).abs() < 1e-9 * p.objective(), "{by:?}: {a} vs {b}");
         }
         let gmax = g

@@ -30,7 +30,7 @@ fn bump(weight: f64, mean: [f64; 2], sigma: [f64; 2]) -> GaussianBump {
 
 /// ∫_{Ω ∩ ellipse} φ for one agent whose region is `e`, computed by the partition.
 fn cell_mass(region: &Region, e: Option<Ellipse>, d: &dyn Density) -> f64 {
-    Partition::build(region, &[e], vec![1.0], d, &Kernel::new()).cell_mass[0]
+    Partition::build(region, &[e], vec![1.0], d, &Kernel::new()).cell_mass()[0]
 }
 
 fn close(a: f64, b: f64, rel: f64) -> bool {
@@ -210,7 +210,7 @@ fn cost_is_bounded_for_vanishing_sigma() {
         &ptzcov::coverage::Uniform,
         &Kernel::new(),
     );
-    let arcs = p.arrangement.edges.len();
+    let arcs = p.arrangement().edges().len();
     for sigma in [1e-12, 1e-20, 1e-50, 1e-100, 1e-150] {
         let d = counting(vec![bump(1.0, e.point(1.0), [sigma, sigma])]);
         let m = cell_mass(&region, Some(e), &d);

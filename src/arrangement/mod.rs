@@ -44,13 +44,35 @@ use vertices::VertexUnion;
 #[derive(Debug, Clone)]
 pub struct ArrCurve {
     /// The curve.
-    pub curve: Curve,
+    pub(crate) curve: Curve,
     /// Agents whose guaranteed ellipse this is (empty for an edge of Ω).
-    pub owners: SmallVec<[usize; 1]>,
+    pub(crate) owners: SmallVec<[usize; 1]>,
     /// For an edge of Ω, its index (edge k runs from vertex k to vertex k + 1).
-    pub region_edge: Option<usize>,
+    pub(crate) region_edge: Option<usize>,
     /// Its sub-arcs, in order along the curve.
-    pub edges: Vec<usize>,
+    pub(crate) edges: Vec<usize>,
+}
+
+impl ArrCurve {
+    /// The curve.
+    pub fn curve(&self) -> Curve {
+        self.curve
+    }
+
+    /// Agents whose guaranteed ellipse this is (empty for an edge of Ω).
+    pub fn owners(&self) -> &[usize] {
+        &self.owners
+    }
+
+    /// For an edge of Ω, its index (edge k runs from vertex k to vertex k + 1).
+    pub fn region_edge(&self) -> Option<usize> {
+        self.region_edge
+    }
+
+    /// Its sub-arcs, in order along the curve.
+    pub fn edges(&self) -> &[usize] {
+        &self.edges
+    }
 }
 
 /// Where a sub-arc lies relative to Ω.
@@ -68,27 +90,71 @@ pub enum Placement {
 #[derive(Debug, Clone)]
 pub struct Edge {
     /// Index into [`Arrangement::curves`].
-    pub curve: usize,
+    pub(crate) curve: usize,
     /// Start vertex; `None` for a closed curve that meets nothing.
-    pub from: Option<usize>,
+    pub(crate) from: Option<usize>,
     /// End vertex; `None` for a closed curve that meets nothing.
-    pub to: Option<usize>,
+    pub(crate) to: Option<usize>,
     /// Start parameter: angle φ on an ellipse, s on a segment.
-    pub start: f64,
+    pub(crate) start: f64,
     /// End parameter, not less than `start` (angles unwrapped; equal only for distinct
     /// vertices closer than `f64` resolves: the order of vertices is exact, not their angles).
-    pub end: f64,
+    pub(crate) end: f64,
     /// On an ellipse, (cos, sin) of `start` and of `end`, to `f64` precision
     /// ([`ConicKernel::refine`]).
-    pub cos_sin: [[f64; 2]; 2],
+    pub(crate) cos_sin: [[f64; 2]; 2],
     /// Where the parameters of its start and end vertices are kept.
     params: [ParamRef; 2],
     /// Where [`Arrangement::inside`] keeps the ellipse curves strictly containing the sub-arc.
     pub(crate) inside: std::ops::Range<usize>,
     /// Where it lies relative to Ω.
-    pub placement: Placement,
+    pub(crate) placement: Placement,
     /// A parameter strictly inside the sub-arc.
-    pub sample: Sample,
+    pub(crate) sample: Sample,
+}
+
+impl Edge {
+    /// Index into [`Arrangement::curves`].
+    pub fn curve(&self) -> usize {
+        self.curve
+    }
+
+    /// Start vertex; `None` for a closed curve that meets nothing.
+    pub fn from(&self) -> Option<usize> {
+        self.from
+    }
+
+    /// End vertex; `None` for a closed curve that meets nothing.
+    pub fn to(&self) -> Option<usize> {
+        self.to
+    }
+
+    /// Start parameter: angle φ on an ellipse, s on a segment.
+    pub fn start(&self) -> f64 {
+        self.start
+    }
+
+    /// End parameter, not less than `start` (angles unwrapped; equal only for distinct
+    /// vertices closer than `f64` resolves: the order of vertices is exact, not their angles).
+    pub fn end(&self) -> f64 {
+        self.end
+    }
+
+    /// On an ellipse, (cos, sin) of `start` and of `end`, to `f64` precision
+    /// ([`ConicKernel::refine`]).
+    pub fn cos_sin(&self) -> [[f64; 2]; 2] {
+        self.cos_sin
+    }
+
+    /// Where it lies relative to Ω.
+    pub fn placement(&self) -> Placement {
+        self.placement
+    }
+
+    /// A parameter strictly inside the sub-arc.
+    pub fn sample(&self) -> &Sample {
+        &self.sample
+    }
 }
 
 impl Edge {
@@ -136,13 +202,35 @@ pub struct Passage {
 #[derive(Debug, Clone)]
 pub struct Vertex {
     /// Coordinates (f64 approximation).
-    pub point: [f64; 2],
+    pub(crate) point: [f64; 2],
     /// A bound on the distance to the exact point.
-    pub error: f64,
+    pub(crate) error: f64,
     /// The curves through it.
-    pub passages: SmallVec<[Passage; 2]>,
+    pub(crate) passages: SmallVec<[Passage; 2]>,
     /// Pairs of curves meeting here and their multiplicities.
-    pub contacts: SmallVec<[Contact; 1]>,
+    pub(crate) contacts: SmallVec<[Contact; 1]>,
+}
+
+impl Vertex {
+    /// Coordinates (f64 approximation).
+    pub fn point(&self) -> [f64; 2] {
+        self.point
+    }
+
+    /// A bound on the distance to the exact point.
+    pub fn error(&self) -> f64 {
+        self.error
+    }
+
+    /// The curves through it.
+    pub fn passages(&self) -> &[Passage] {
+        &self.passages
+    }
+
+    /// Pairs of curves meeting here and their multiplicities.
+    pub fn contacts(&self) -> &[Contact] {
+        &self.contacts
+    }
 }
 
 /// The arrangement of ellipses and, optionally, the edges of Ω.
@@ -154,22 +242,44 @@ pub struct Vertex {
 /// let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
 /// let b = Ellipse::from_axes([1.0, 0.0], 1.0, 1.0, 0.0).unwrap();
 /// let arr = Arrangement::build(&k, &[(a, 0), (b, 1)], None);
-/// assert_eq!((arr.vertices.len(), arr.edges.len(), arr.face_count()), (2, 4, 4));
+/// assert_eq!((arr.vertices().len(), arr.edges().len(), arr.face_count()), (2, 4, 4));
 /// ```
 #[derive(Debug, Clone, Default)]
 pub struct Arrangement {
     /// Merged ellipses first (in order of their first owner), then the edges of Ω.
-    pub curves: Vec<ArrCurve>,
+    pub(crate) curves: Vec<ArrCurve>,
     /// Vertices.
-    pub vertices: Vec<Vertex>,
+    pub(crate) vertices: Vec<Vertex>,
     /// Sub-arcs.
-    pub edges: Vec<Edge>,
+    pub(crate) edges: Vec<Edge>,
     /// For each input ellipse, the index of its (merged) curve.
-    pub curve_of_input: Vec<usize>,
+    pub(crate) curve_of_input: Vec<usize>,
     /// The containment sets of all sub-arcs, end to end.
     containment: Vec<usize>,
     /// The kernel's answers, each common point with its parameters on both curves.
     points: PointStore,
+}
+
+impl Arrangement {
+    /// Merged ellipses first (in order of their first owner), then the edges of Ω.
+    pub fn curves(&self) -> &[ArrCurve] {
+        &self.curves
+    }
+
+    /// Vertices.
+    pub fn vertices(&self) -> &[Vertex] {
+        &self.vertices
+    }
+
+    /// Sub-arcs.
+    pub fn edges(&self) -> &[Edge] {
+        &self.edges
+    }
+
+    /// For each input ellipse, the index of its (merged) curve.
+    pub fn curve_of_input(&self) -> &[usize] {
+        &self.curve_of_input
+    }
 }
 
 impl Arrangement {

@@ -43,33 +43,101 @@ pub struct CommonRegion {
 pub struct Partition {
     /// The frame its geometry is in: the arrangement's coordinates are local
     /// ([`Frame::to_user`] maps them back).
-    pub frame: Frame,
+    pub(crate) frame: Frame,
     /// The arrangement of the guaranteed ellipses and ∂Ω, in local coordinates.
-    pub arrangement: Arrangement,
+    pub(crate) arrangement: Arrangement,
     /// For each agent, the arrangement curve of its guaranteed ellipse (`None`: empty region).
-    pub curve_of_agent: Vec<Option<usize>>,
+    pub(crate) curve_of_agent: Vec<Option<usize>>,
     /// For every sub-arc, the labels `[left, right]` of its two sides.
-    pub sides: Vec<[Label; 2]>,
+    pub(crate) sides: Vec<[Label; 2]>,
     /// Common regions, sorted by their agent lists.
-    pub common: Vec<CommonRegion>,
+    pub(crate) common: Vec<CommonRegion>,
     /// f_i per agent.
-    pub quality: Vec<f64>,
+    pub(crate) quality: Vec<f64>,
     /// |W_i| per agent.
-    pub cell_area: Vec<f64>,
+    pub(crate) cell_area: Vec<f64>,
     /// |W_c^l| per common region.
-    pub common_area: Vec<f64>,
+    pub(crate) common_area: Vec<f64>,
     /// |O|.
-    pub neutral_area: f64,
+    pub(crate) neutral_area: f64,
     /// |Ω| ([`Region::area`]).
-    pub region_area: f64,
+    pub(crate) region_area: f64,
     /// ∫_{W_i} φ per agent (equal to `cell_area` for φ = 1).
-    pub cell_mass: Vec<f64>,
+    pub(crate) cell_mass: Vec<f64>,
     /// ∫_{W_c^l} φ per common region.
-    pub common_mass: Vec<f64>,
+    pub(crate) common_mass: Vec<f64>,
     /// The kernel's counters for building this partition.
-    pub counters: Counters,
+    pub(crate) counters: Counters,
     /// Ω's first vertex (local): the point the neutral region's area is taken about.
     anchor: [f64; 2],
+}
+
+impl Partition {
+    /// The frame its geometry is in: the arrangement's coordinates are local
+    /// ([`Frame::to_user`] maps them back).
+    pub fn frame(&self) -> Frame {
+        self.frame
+    }
+
+    /// The arrangement of the guaranteed ellipses and ∂Ω, in local coordinates.
+    pub fn arrangement(&self) -> &Arrangement {
+        &self.arrangement
+    }
+
+    /// For each agent, the arrangement curve of its guaranteed ellipse (`None`: empty region).
+    pub fn curve_of_agent(&self) -> &[Option<usize>] {
+        &self.curve_of_agent
+    }
+
+    /// For every sub-arc, the labels `[left, right]` of its two sides.
+    pub fn sides(&self) -> &[[Label; 2]] {
+        &self.sides
+    }
+
+    /// Common regions, sorted by their agent lists.
+    pub fn common(&self) -> &[CommonRegion] {
+        &self.common
+    }
+
+    /// f_i per agent.
+    pub fn quality(&self) -> &[f64] {
+        &self.quality
+    }
+
+    /// |W_i| per agent.
+    pub fn cell_area(&self) -> &[f64] {
+        &self.cell_area
+    }
+
+    /// |W_c^l| per common region.
+    pub fn common_area(&self) -> &[f64] {
+        &self.common_area
+    }
+
+    /// |O|.
+    pub fn neutral_area(&self) -> f64 {
+        self.neutral_area
+    }
+
+    /// |Ω| ([`Region::area`]).
+    pub fn region_area(&self) -> f64 {
+        self.region_area
+    }
+
+    /// ∫_{W_i} φ per agent (equal to `cell_area` for φ = 1).
+    pub fn cell_mass(&self) -> &[f64] {
+        &self.cell_mass
+    }
+
+    /// ∫_{W_c^l} φ per common region.
+    pub fn common_mass(&self) -> &[f64] {
+        &self.common_mass
+    }
+
+    /// The kernel's counters for building this partition.
+    pub fn counters(&self) -> Counters {
+        self.counters
+    }
 }
 
 /// Every label's reference point ([`Partition::reference`]), looked up once.
@@ -199,7 +267,7 @@ impl Partition {
     /// let swarm = Swarm::new(omega, vec![Agent { state, limits }], CameraMode::Ptz);
     /// let p = Partition::new(&swarm, &Kernel::new());
     /// let r = 0.5f64.tan() - 0.1; // a disk of radius z·tan δ − r
-    /// assert!((p.cell_area[0] - std::f64::consts::PI * r * r).abs() < 1e-12);
+    /// assert!((p.cell_area()[0] - std::f64::consts::PI * r * r).abs() < 1e-12);
     /// ```
     pub fn new<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Partition {
         let (frame, region) = swarm.frame();

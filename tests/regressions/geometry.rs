@@ -39,7 +39,7 @@ fn assert_exact_cell(name: &str) -> f64 {
         .guaranteed_ellipse_in(&frame)
         .expect("a non-empty region");
     let (c, m) = (model.center(), model.matrix());
-    let area = p.cell_area[0];
+    let area = p.cell_area()[0];
     let full = PI * model.det();
     let exact = ellipse_polygon_area(&c.map(q), m, omega.vertices());
     assert!(
@@ -66,9 +66,9 @@ fn assert_exact_cell(name: &str) -> f64 {
         "{name}: cell area {area}, ideal {ideal_area} (centre moved by {shift})"
     );
     // Everything else follows: no negative area, the identity, H, one piece.
-    assert!(area >= 0.0 && p.neutral_area >= 0.0);
-    assert!((area + p.neutral_area - p.region_area).abs() <= 1e-12 * p.region_area);
-    assert_eq!(p.objective(), p.quality[0] * area + 0.0);
+    assert!(area >= 0.0 && p.neutral_area() >= 0.0);
+    assert!((area + p.neutral_area() - p.region_area()).abs() <= 1e-12 * p.region_area());
+    assert_eq!(p.objective(), p.quality()[0] * area + 0.0);
     assert_eq!(p.cell_pieces(&p.loops(&k)), vec![usize::from(area > 0.0)]);
     assert_eq!(p.check(&k), Ok(()));
     assert!(gradient(&p, &swarm)[0].value.iter().all(|g| g.is_finite()));
@@ -198,10 +198,10 @@ fn case_study_translated_to_utm_coordinates_keeps_h_areas_and_gradient() {
             close(pt.objective(), p.objective(), p.objective()),
             "{by:?}"
         );
-        for (a, b) in pt.cell_area.iter().zip(&p.cell_area) {
-            assert!(close(*a, *b, p.region_area), "{by:?}: {a} vs {b}");
+        for (a, b) in pt.cell_area().iter().zip(p.cell_area()) {
+            assert!(close(*a, *b, p.region_area()), "{by:?}: {a} vs {b}");
         }
-        assert!(close(pt.neutral_area, p.neutral_area, p.region_area));
+        assert!(close(pt.neutral_area(), p.neutral_area(), p.region_area()));
         assert_eq!(pt.cell_pieces(&pt.loops(&k)), p.cell_pieces(&p.loops(&k)));
         for (a, b) in gradient(&pt, &t).iter().zip(&g) {
             for i in 0..6 {
@@ -239,16 +239,16 @@ fn partition_built_far_from_the_origin_keeps_exact_areas() {
         &Uniform,
         &k,
     );
-    assert_eq!(p.region_area, 16.0);
+    assert_eq!(p.region_area(), 16.0);
     for (i, e) in [corner, inside].iter().enumerate() {
         let exact = ellipse_polygon_area(&e.center().map(q), e.matrix(), omega.vertices());
         assert!(
-            (p.cell_area[i] - exact).abs() <= 1e-11 * PI * e.det(),
+            (p.cell_area()[i] - exact).abs() <= 1e-11 * PI * e.det(),
             "{i}: {} vs {exact}",
-            p.cell_area[i]
+            p.cell_area()[i]
         );
     }
-    assert!((p.covered_area() + p.neutral_area - 16.0).abs() <= 1e-12 * 16.0);
+    assert!((p.covered_area() + p.neutral_area() - 16.0).abs() <= 1e-12 * 16.0);
     assert_eq!(p.check(&k), Ok(()));
 }
 

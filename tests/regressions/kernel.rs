@@ -24,7 +24,7 @@ fn counts(name: &str) -> (usize, usize, usize) {
     let input: Vec<_> = ellipses(name).into_iter().zip(0..).collect();
     let size = |k: &Kernel| {
         let a = Arrangement::build(k, &input, None);
-        (a.vertices.len(), a.edges.len(), a.face_count())
+        (a.vertices().len(), a.edges().len(), a.face_count())
     };
     let certified = size(&Kernel::new());
     assert_eq!(certified, size(&Kernel::exact_only()), "{name}");

@@ -52,7 +52,7 @@ fn reference_objective(s: &Swarm, d: &GaussianMixture) -> f64 {
         .map(|i| {
             let Some(e) = ellipses[i] else { return 0.0 };
             assert!(
-                close(p.cell_area[i], e.area(), 1e-12, 0.0),
+                close(p.cell_area()[i], e.area(), 1e-12, 0.0),
                 "agent {i}'s cell is not its whole region"
             );
             s.quality(i) * reference_ellipse_mass(&e, d)
