@@ -84,8 +84,7 @@ pub mod workload;
 
 pub use arrangement::Arrangement;
 pub use coverage::{
-    AgentGradient, AgentLimits, AgentState, CameraMode, Density, Partition, Region, Swarm,
-    gradient,
+    AgentGradient, AgentLimits, AgentState, CameraMode, Density, Partition, Region, Swarm, gradient,
 };
 pub use kernel::{ConicKernel, Ellipse, FloatKernel, Kernel};
 pub use scenario::{Scenario, ScenarioError};

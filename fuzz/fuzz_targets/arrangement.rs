@@ -5,10 +5,8 @@
 //! - the contacts of each pair of curves are exactly the kernel's pair intersection (count and
 //!   multiplicities);
 //! - each sub-arc's containment set is what the kernel's side test says of its sample;
-//! - Euler's formula does not underflow and every distinct ellipse adds a face.
-//!
-// TODO(lead): the geometry engineer moves the test suite's checker into the library as
-// `Arrangement::check()`; call it here (in `check`, below) once it lands, keeping these checks.
+//! - Euler's formula does not underflow and every distinct ellipse adds a face;
+//! - and the library's own invariant checker, `Arrangement::check`, passes.
 #![no_main]
 
 mod common;
@@ -17,7 +15,7 @@ use arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use ptzcov::arrangement::Arrangement;
 use ptzcov::coverage::Region;
-use ptzcov::kernel::{Curve, Ellipse, EllipseRelation, Kernel, Side};
+use ptzcov::kernel::{ConicKernel, Curve, Ellipse, EllipseRelation, Kernel, Side};
 
 fn ellipse(u: &mut Unstructured) -> Result<Option<Ellipse>> {
     let [cx, cy, a, b, theta] = common::doubles::<5>(u)?;
@@ -25,57 +23,60 @@ fn ellipse(u: &mut Unstructured) -> Result<Option<Ellipse>> {
 }
 
 fn check(kernel: &Kernel, arr: &Arrangement) {
-    for (c, curve) in arr.curves.iter().enumerate() {
-        let edges = &curve.edges;
+    if let Err(e) = arr.check(kernel) {
+        panic!("Arrangement::check: {e}");
+    }
+    for (c, curve) in arr.curves().iter().enumerate() {
+        let edges = &curve.edges();
         assert!(!edges.is_empty(), "curve {c} has no sub-arc");
         for w in edges.windows(2) {
-            let (e, f) = (&arr.edges[w[0]], &arr.edges[w[1]]);
+            let (e, f) = (&arr.edges()[w[0]], &arr.edges()[w[1]]);
             assert_eq!(
-                e.to, f.from,
+                e.to(), f.from(),
                 "curve {c}: sub-arcs {} and {} do not meet",
                 w[0], w[1]
             );
-            assert!(e.end <= f.start + 1e-9, "curve {c}: sub-arcs out of order");
+            assert!(e.end() <= f.start() + 1e-9, "curve {c}: sub-arcs out of order");
         }
-        let (first, last) = (&arr.edges[edges[0]], &arr.edges[*edges.last().unwrap()]);
-        if matches!(curve.curve, Curve::Ellipse(_)) {
-            assert_eq!(last.to, first.from, "curve {c} does not close up");
-            let turn = last.end - first.start;
+        let (first, last) = (&arr.edges()[edges[0]], &arr.edges()[*edges.last().unwrap()]);
+        if matches!(curve.curve(), Curve::Ellipse(_)) {
+            assert_eq!(last.to(), first.from(), "curve {c} does not close up");
+            let turn = last.end() - first.start();
             assert!(
                 (turn - 2.0 * std::f64::consts::PI).abs() < 1e-9,
                 "curve {c}: {turn}"
             );
         }
         for &e in edges {
-            let edge = &arr.edges[e];
-            assert_eq!(edge.curve, c);
+            let edge = &arr.edges()[e];
+            assert_eq!(edge.curve(), c);
             // The doc promises end > start; with two distinct vertices closer than f64 can tell
             // apart (a centre at 6.7e-322) the rounded angles come out one ulp reversed: the
             // order is exact, the f64 angles are not. Reported; only more than rounding fails.
-            let slack = 1e-12 * (1.0 + edge.start.abs());
+            let slack = 1e-12 * (1.0 + edge.start().abs());
             assert!(
-                edge.end > edge.start - slack,
+                edge.end() > edge.start() - slack,
                 "sub-arc {e} reversed: {edge:?} on {:?}",
-                curve.curve
+                curve.curve()
             );
         }
     }
-    for (v, vertex) in arr.vertices.iter().enumerate() {
-        for p in &vertex.passages {
+    for (v, vertex) in arr.vertices().iter().enumerate() {
+        for p in vertex.passages() {
             if let Some(e) = p.arriving {
-                assert_eq!((arr.edges[e].curve, arr.edges[e].to), (p.curve, Some(v)));
+                assert_eq!((arr.edges()[e].curve(), arr.edges()[e].to()), (p.curve, Some(v)));
             }
             if let Some(e) = p.leaving {
-                assert_eq!((arr.edges[e].curve, arr.edges[e].from), (p.curve, Some(v)));
+                assert_eq!((arr.edges()[e].curve(), arr.edges()[e].from()), (p.curve, Some(v)));
             }
         }
     }
     // Pairs of ellipses: the arrangement's contacts are the kernel's points.
     let ellipses: Vec<(usize, Ellipse)> = arr
-        .curves
+        .curves()
         .iter()
         .enumerate()
-        .filter_map(|(c, k)| match k.curve {
+        .filter_map(|(c, k)| match k.curve() {
             Curve::Ellipse(e) => Some((c, e)),
             Curve::Segment(_) => None,
         })
@@ -90,9 +91,9 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
             );
             let mut expected: Vec<u8> = x.points.iter().map(|p| p.multiplicity).collect();
             let mut found: Vec<u8> = arr
-                .vertices
+                .vertices()
                 .iter()
-                .flat_map(|v| v.contacts.iter())
+                .flat_map(|v| v.contacts().iter())
                 .filter(|k| (k.a, k.b) == (ci, cj) || (k.a, k.b) == (cj, ci))
                 .map(|k| k.multiplicity)
                 .collect();
@@ -102,13 +103,13 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
         }
     }
     // Containment of every sub-arc, from the kernel's side test at its sample.
-    for (e, edge) in arr.edges.iter().enumerate() {
-        let on = &arr.curves[edge.curve].curve;
+    for (e, edge) in arr.edges().iter().enumerate() {
+        let on = &arr.curves()[edge.curve()].curve();
         for &(c, ec) in &ellipses {
-            if c == edge.curve {
+            if c == edge.curve() {
                 continue;
             }
-            let side = kernel.side(on, &edge.sample, &Curve::Ellipse(ec));
+            let side = kernel.side(on, edge.sample(), &Curve::Ellipse(ec));
             assert_ne!(side, Side::On, "sample of sub-arc {e} on curve {c}");
             let listed = arr.inside(e).contains(&c);
             assert_eq!(listed, side == Side::Inside, "sub-arc {e} inside curve {c}");

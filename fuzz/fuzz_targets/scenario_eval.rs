@@ -9,6 +9,7 @@ mod common;
 use arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use ptzcov::cli::eval::{check_report, report_json};
+use ptzcov::{Kernel, Partition};
 use ptzcov::coverage::CameraMode;
 use ptzcov::scenario::{AgentSpec, ScenarioFile};
 use std::f64::consts::PI;
@@ -52,12 +53,9 @@ fn agent(u: &mut Unstructured, centre: [f64; 2], radius: f64) -> Result<AgentSpe
 
 fn structured(u: &mut Unstructured) -> Result<ScenarioFile> {
     let sides = u.int_in_range(3u8..=8)?;
-    // Ω of size 1 to 8 within 10 of the origin: farther out, or smaller, the areas lose digits
-    // in absolute coordinates today (a triangle of size 1 at y = 1.46e12 gets |Ω| = −16, a
-    // heptagon of radius 1.5e-5 at (−1e7, −1e7) gets −7.8e-3, an octagon of radius 1.5 at
-    // (449, 326) areas off by 1.3e-12 of |Ω|): the translation defect of issue 10 §1 that the
-    // kernel and geometry engineers are fixing. TODO(lead): widen to ±1e7 once that lands.
-    let centre = [between(u, -10.0, 10.0)?, between(u, -10.0, 10.0)?];
+    // Ω of size 1 to 8 within 10⁷ of the origin: the model is evaluated in a frame at Ω's first
+    // vertex, so areas keep their digits far from the origin (issue 10 §1).
+    let centre = [between(u, -1e7, 1e7)?, between(u, -1e7, 1e7)?];
     let radius = between(u, 0.5, 4.0)?;
     let turn = within(u, 0.0, PI)?;
     let region = (0..sides)
@@ -112,5 +110,10 @@ fuzz_target!(|data: &[u8]| {
     let text = report_json(&scenario).unwrap_or_else(|e| panic!("validated but {:?}", e.messages));
     if let Err(e) = check_report(&text) {
         panic!("{e}\n{}", file.to_json().unwrap_or_default());
+    }
+    let kernel = Kernel::new();
+    let p = Partition::new(&scenario.swarm, &kernel);
+    if let Err(e) = p.check(&kernel) {
+        panic!("Partition::check: {e}\n{}", file.to_json().unwrap_or_default());
     }
 });

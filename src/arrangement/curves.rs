@@ -94,7 +94,11 @@ impl CurveSet {
     }
 
     /// The meetings of every ellipse curve with the edges of Ω whose boxes meet its own.
-    fn segment_hits<K: ConicKernel + ?Sized>(&self, kernel: &K, region: &[Segment]) -> Vec<Meeting> {
+    fn segment_hits<K: ConicKernel + ?Sized>(
+        &self,
+        kernel: &K,
+        region: &[Segment],
+    ) -> Vec<Meeting> {
         let mut hits = Vec::new();
         for (c, curve) in self.curves[..self.ellipses].iter().enumerate() {
             let Curve::Ellipse(e) = curve.curve else {

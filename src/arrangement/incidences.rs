@@ -141,7 +141,11 @@ impl PointStore {
             let id = r / 2;
             let list = self.offsets.partition_point(|&o| o <= id) - 1;
             let p = &self.lists[list][(id - self.offsets[list]) as usize];
-            if r % 2 == 0 { &p.on_first } else { &p.on_second }
+            if r % 2 == 0 {
+                &p.on_first
+            } else {
+                &p.on_second
+            }
         })
     }
 }

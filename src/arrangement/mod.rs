@@ -316,7 +316,8 @@ impl Arrangement {
         let order = CurveOrder::sort(kernel, &col, n_curves);
         let mut union = VertexUnion::find(kernel, &order, &col);
         drop(order);
-        let positions = col.points();
+        // Every point lies on two curves: one position on each.
+        let positions = 2 * col.points();
         let mut arr = Arrangement {
             curves: set.curves,
             vertices: std::mem::take(&mut union.vertices),
@@ -325,7 +326,8 @@ impl Arrangement {
             curve_of_input: set.curve_of_input,
             points: PointStore::default(),
         };
-        let mut splitter = Splitter::new(kernel, &col, &union, &neighbors, n_ell, arr.vertices.len());
+        let mut splitter =
+            Splitter::new(kernel, &col, &union, &neighbors, n_ell, arr.vertices.len());
         for c in 0..n_curves {
             splitter.split(&mut arr, c);
         }

@@ -178,7 +178,13 @@ impl Arrangement {
     /// r = the arrival reversed, a transversal upper germ is a right turn, a lower one a left
     /// turn; an antiparallel germ goes straight on; a parallel one is a cusp, counter-clockwise
     /// when it lies clockwise of r.
-    pub fn turn<K: ConicKernel + ?Sized>(&self, kernel: &K, v: usize, arriving: HalfEdge, leaving: HalfEdge) -> Turn {
+    pub fn turn<K: ConicKernel + ?Sized>(
+        &self,
+        kernel: &K,
+        v: usize,
+        arriving: HalfEdge,
+        leaving: HalfEdge,
+    ) -> Turn {
         let local = Local {
             arr: self,
             kernel,
@@ -210,7 +216,13 @@ impl Arrangement {
     /// Whether half-edge `h` leaving vertex `v` lies clockwise of `r` (also leaving `v`) by less
     /// than a half turn, infinitesimally so when the two are tangent: its counter-clockwise angle
     /// from `r`'s direction is in (π, 2π).
-    pub fn lies_below<K: ConicKernel + ?Sized>(&self, kernel: &K, v: usize, r: HalfEdge, h: HalfEdge) -> bool {
+    pub fn lies_below<K: ConicKernel + ?Sized>(
+        &self,
+        kernel: &K,
+        v: usize,
+        r: HalfEdge,
+        h: HalfEdge,
+    ) -> bool {
         let local = Local {
             arr: self,
             kernel,

@@ -53,7 +53,10 @@ impl VertexUnion {
             for &inc in order.of(c) {
                 let same_point = positions.len() > first
                     && kernel
-                        .compare(col.param(&positions[positions.len() - 1].inc), col.param(&inc))
+                        .compare(
+                            col.param(&positions[positions.len() - 1].inc),
+                            col.param(&inc),
+                        )
                         .is_eq();
                 if same_point {
                     let last = positions.last_mut().expect("non-empty");

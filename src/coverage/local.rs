@@ -54,7 +54,7 @@ pub fn neighbors_of<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K
 /// ```
 /// use ptzcov::coverage::{local::local_view, Partition, gradient};
 /// use ptzcov::kernel::Kernel;
-/// let s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_II.json")).unwrap();
+/// let s = ptzcov::io::load_scenario(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_II.json")).unwrap();
 /// let central = gradient(&Partition::new(&s.swarm, &Kernel::new()), &s.swarm);
 /// let mine = local_view(&s.swarm, 0, &Kernel::new());
 /// assert!((mine.gradient.value[0] - central[0].value[0]).abs() < 1e-12);
@@ -95,7 +95,12 @@ pub fn local_views<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec<Lo
 }
 
 /// Agent `i`'s view given its neighbours (increasing).
-fn view_with<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, neighbors: Vec<usize>, kernel: &K) -> LocalView {
+fn view_with<K: ConicKernel + ?Sized>(
+    swarm: &Swarm,
+    i: usize,
+    neighbors: Vec<usize>,
+    kernel: &K,
+) -> LocalView {
     let sub = Swarm {
         region: swarm.region.clone(),
         agents: std::iter::once(i)

@@ -147,7 +147,12 @@ impl Partition {
     /// piece of ∂Ω, or with an arc traversed counter-clockwise (its ellipse's interior, which
     /// contains the label's region, on the left), has the unbounded complement of Ω or of that
     /// ellipse on its right: it is outer. Any other loop is outer when its turning number is +1.
-    pub(crate) fn is_outer<K: ConicKernel + ?Sized>(&self, kernel: &K, hes: &[HalfEdge], t: &mut Tangents) -> bool {
+    pub(crate) fn is_outer<K: ConicKernel + ?Sized>(
+        &self,
+        kernel: &K,
+        hes: &[HalfEdge],
+        t: &mut Tangents,
+    ) -> bool {
         let arr = &self.arrangement;
         hes.iter().any(|h| {
             h.forward || matches!(arr.curves[arr.edges[h.edge].curve].curve, Curve::Segment(_))
@@ -188,7 +193,12 @@ impl Partition {
     /// +1 (−1) when the tangent of half-edge `h` passes +x counter-clockwise (clockwise) along
     /// its arc: a counter-clockwise elliptic arc that contains its east point, a clockwise one
     /// that contains its west point; a whole ellipse passes once; a segment never.
-    fn arc_passes<K: ConicKernel + ?Sized>(&self, kernel: &K, h: HalfEdge, t: &mut Tangents) -> i64 {
+    fn arc_passes<K: ConicKernel + ?Sized>(
+        &self,
+        kernel: &K,
+        h: HalfEdge,
+        t: &mut Tangents,
+    ) -> i64 {
         let arr = &self.arrangement;
         let ed = &arr.edges[h.edge];
         if matches!(arr.curves[ed.curve].curve, Curve::Segment(_)) {
@@ -212,7 +222,13 @@ impl Partition {
     }
 
     /// The heading of `h`'s direction of travel at its end (`at_end`) or start.
-    fn heading<K: ConicKernel + ?Sized>(&self, kernel: &K, h: HalfEdge, at_end: bool, t: &mut Tangents) -> Heading {
+    fn heading<K: ConicKernel + ?Sized>(
+        &self,
+        kernel: &K,
+        h: HalfEdge,
+        at_end: bool,
+        t: &mut Tangents,
+    ) -> Heading {
         let arr = &self.arrangement;
         let ed = &arr.edges[h.edge];
         let forward = match &arr.curves[ed.curve].curve {

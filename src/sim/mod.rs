@@ -251,7 +251,7 @@ fn control(swarm: &Swarm, p: &Partition, gains: &[f64; 5]) -> Vec<[f64; 6]> {
 ///
 /// ```
 /// use ptzcov::sim::{simulate, Mode, Settings};
-/// let s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_I.json")).unwrap();
+/// let s = ptzcov::io::load_scenario(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_I.json")).unwrap();
 /// let settings = Settings { dt: 0.1, t_final: 0.5, gains: [1.0; 5], tolerance: 1e-9, mode: Mode::Monotone, max_backtracks: 30, max_steps: 100 };
 /// let run = simulate(&s.swarm, &settings, &mut |_| {});
 /// assert!(run.steps.windows(2).all(|w| w[1].objective >= w[0].objective));
