@@ -28,12 +28,23 @@ fn bench_json_has_every_field() {
     assert_eq!(ns("arrangement"), [10, 100, 300, 1000, 10000]);
     assert_eq!(ns("step"), [3, 6, 100, 1000, 10000]);
     let kernels = v["kernels"].as_array().expect("kernels");
-    let names: Vec<_> = kernels.iter().map(|k| k["kernel"].as_str().unwrap()).collect();
+    let names: Vec<_> = kernels
+        .iter()
+        .map(|k| k["kernel"].as_str().unwrap())
+        .collect();
     assert_eq!(names, ["certified", "float"]);
     for k in kernels {
         assert!(k["pair_ns"].as_f64().is_some_and(|x| x > 0.0));
-        assert!(k["arrangement_1000_seconds"].as_f64().is_some_and(|x| x > 0.0));
-        assert!(k["degenerate_arrangements"].as_u64().is_some_and(|n| n > 20));
+        assert!(
+            k["arrangement_1000_seconds"]
+                .as_f64()
+                .is_some_and(|x| x > 0.0)
+        );
+        assert!(
+            k["degenerate_arrangements"]
+                .as_u64()
+                .is_some_and(|n| n > 20)
+        );
     }
     assert_eq!(kernels[0]["wrong"].as_array().unwrap().len(), 0);
     assert!(!kernels[1]["wrong"].as_array().unwrap().is_empty());

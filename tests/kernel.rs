@@ -386,8 +386,15 @@ fn float_kernel_gets_degenerate_arrangements_wrong() {
         Vec::<String>::new()
     );
     let wrong = wrong_cases(&FloatKernel::new(), &cases, &reference);
-    eprintln!("float kernel: {} of {} wrong: {wrong:?}", wrong.len(), cases.len());
-    assert!(wrong.iter().any(|n| n == "tiny_circles_1e-300"), "{wrong:?}");
+    eprintln!(
+        "float kernel: {} of {} wrong: {wrong:?}",
+        wrong.len(),
+        cases.len()
+    );
+    assert!(
+        wrong.iter().any(|n| n == "tiny_circles_1e-300"),
+        "{wrong:?}"
+    );
 }
 
 #[test]

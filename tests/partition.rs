@@ -273,7 +273,9 @@ fn through_a_vertex_and_tangent_to_an_edge() {
     let omega = square(8.0);
     let p = part(&omega, &[c], &[1.0]);
     let mart = martinez_h(&omega, &[c], &[1.0], 4096);
-    assert!((p.cell_area()[0] - mart).abs() < 25.0 * 2.0 * PI.powi(3) / 3.0 / 4096f64.powi(2) * 2.0);
+    assert!(
+        (p.cell_area()[0] - mart).abs() < 25.0 * 2.0 * PI.powi(3) / 3.0 / 4096f64.powi(2) * 2.0
+    );
     assert_consistent(&p);
     assert!(
         p.counters().exact(ptzcov::kernel::Predicate::Segment) > 0,

@@ -157,18 +157,6 @@ impl Edge {
     }
 }
 
-impl Edge {
-    /// The parameter range with the cosines and sines at its ends (meaningful on an ellipse).
-    pub fn span(&self) -> crate::coverage::integrals::ArcSpan {
-        crate::coverage::integrals::ArcSpan {
-            start: self.start,
-            end: self.end,
-            start_cs: self.cos_sin[0],
-            end_cs: self.cos_sin[1],
-        }
-    }
-}
-
 /// Where a vertex's exact parameter on a curve is kept: twice the global number of the kernel's
 /// point, plus 1 for its parameter on the second curve; [`NO_PARAM`] for none.
 type ParamRef = u32;

@@ -7,11 +7,11 @@
 use super::density::Density;
 use super::frame::Frame;
 use super::integrals::{
-    ArcGreen, ellipse_arc_area, ellipse_arc_density, segment_area, segment_density,
+    ArcGreen, ArcSpan, ellipse_arc_area, ellipse_arc_density, segment_area, segment_density,
 };
 use super::region::Region;
 use super::swarm::Swarm;
-use crate::arrangement::{Arrangement, Passage, Placement};
+use crate::arrangement::{Arrangement, Edge, Passage, Placement};
 use crate::kernel::{ConicKernel, Counters, Curve, Ellipse};
 use std::collections::BTreeMap;
 
@@ -137,6 +137,20 @@ impl Partition {
     /// The kernel's counters for building this partition.
     pub fn counters(&self) -> Counters {
         self.counters
+    }
+}
+
+// The arrangement knows nothing of the integrals (it is below `coverage`): the bridge from a
+// sub-arc to an arc span lives here.
+impl Edge {
+    /// The parameter range with the cosines and sines at its ends (meaningful on an ellipse).
+    pub fn span(&self) -> ArcSpan {
+        ArcSpan {
+            start: self.start,
+            end: self.end,
+            start_cs: self.cos_sin[0],
+            end_cs: self.cos_sin[1],
+        }
     }
 }
 
