@@ -268,13 +268,10 @@ fn mutated_scenarios_exit_cleanly_with_finite_consistent_reports() {
     assert!(exits[0] >= 4 * MUTANTS / 10, "{exits:?}");
 }
 
-/// The same with whole scenarios translated by up to 10⁷ and scaled by up to 10⁶ too. Open: at
-/// such offsets |Ω| and the cell areas lose digits today (case study I moved by (8.9e6, 1.2e6):
-/// |Ω| = 5.0810546875 instead of 5.080875, the areas add up to 3e-11 off), which the geometry and
-/// kernel engineers are fixing (issue 10, section 1); un-ignore when that lands:
-/// `cargo test --test scenario_mutation -- --ignored`.
+/// The same with whole scenarios translated by up to 10⁷ and scaled by up to 10⁶ too: the model is
+/// evaluated in Ω's local frame, so areas keep their digits at such offsets (issue 10, section
+/// 1; it was ignored until that landed). About 1.5 minutes in debug.
 #[test]
-#[ignore]
 fn moved_and_scaled_mutants_too() {
     let exits = mutants("moved_mutants", 20_261_215, 10);
     assert!(exits[0] >= 4 * MUTANTS / 10, "{exits:?}");
