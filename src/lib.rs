@@ -37,7 +37,7 @@
 //!
 //! The types a user needs are re-exported here: load a [`Scenario`], build the [`Partition`] of
 //! its [`Swarm`] with a [`Kernel`] (any [`ConicKernel`]; [`FloatKernel`] shows what exactness
-//! buys), read H ([`Partition::objective`]) and [`gradient`], or [`simulate`] a run. `examples/`
+//! buys), read H ([`Partition::objective`]) and [`gradient()`], or [`simulate`] a run. `examples/`
 //! has one program per use (`cargo run --example NAME`); ARCHITECTURE.md explains the layers.
 //!
 //! ```

@@ -6,15 +6,15 @@
 //! [`Arrangement::build`] runs in six named phases, one module each, every one documented with
 //! its input, output and invariant:
 //!
-//! 1. [`curves`]: candidate pairs (bounding boxes, [`candidates`]) and the kernel's answer for
+//! 1. `curves`: candidate pairs (bounding boxes, [`candidates`]) and the kernel's answer for
 //!    each; identical ellipses merged into one curve;
-//! 2. [`incidences`]: every common point seen from both its curves, Ω's corners added;
-//! 3. [`order`]: the exact order of the points along each curve;
-//! 4. [`vertices`]: equal positions united into vertices, with their contacts;
-//! 5. [`split`]: each curve split into sub-arcs with their containment sets;
-//! 6. [`placement`]: each sub-arc inside, on or outside Ω.
+//! 2. `incidences`: every common point seen from both its curves, Ω's corners added;
+//! 3. `order`: the exact order of the points along each curve;
+//! 4. `vertices`: equal positions united into vertices, with their contacts;
+//! 5. `split`: each curve split into sub-arcs with their containment sets;
+//! 6. `placement`: each sub-arc inside, on or outside Ω.
 //!
-//! Afterwards [`rotation`] orders the sub-arcs around each vertex and [`check`] verifies the
+//! Afterwards `rotation` orders the sub-arcs around each vertex and [`check`] verifies the
 //! invariants (in debug builds after every build with a certified kernel).
 
 pub mod candidates;

@@ -47,7 +47,7 @@ pub(crate) struct PairSource {
 /// A point on a curve, by its parameter: a certified key enclosure and a lazily computed exact
 /// value. Parameters of the same curve are ordered exactly by [`Kernel::compare`].
 ///
-/// [`Kernel::compare`]: super::Kernel::compare
+/// [`Kernel::compare`]: super::ConicKernel::compare
 #[derive(Debug, Clone)]
 pub struct Param {
     lo: f64,
