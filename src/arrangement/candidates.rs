@@ -9,6 +9,30 @@ pub fn overlap(a: &BBox, b: &BBox) -> bool {
     a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
 }
 
+/// The smallest box holding every box of `boxes` (`[∞, ∞, −∞, −∞]` for none).
+///
+/// ```
+/// use ptzcov::arrangement::candidates::enclosing;
+/// let b = enclosing([[0.0, 1.0, 2.0, 3.0], [-1.0, 2.0, 1.0, 4.0]]);
+/// assert_eq!(b, [-1.0, 1.0, 2.0, 4.0]);
+/// ```
+pub fn enclosing(boxes: impl IntoIterator<Item = BBox>) -> BBox {
+    let empty = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    boxes.into_iter().fold(empty, |s, b| {
+        [
+            s[0].min(b[0]),
+            s[1].min(b[1]),
+            s[2].max(b[2]),
+            s[3].max(b[3]),
+        ]
+    })
+}
+
 /// All pairs `(i, j)`, `i < j`, of boxes that meet, sorted. Each box is entered in the cells of a
 /// uniform grid it covers; a pair is reported only from the cell holding the lower-left corner of
 /// the two boxes' intersection, so no pair is reported twice. The grid has at most
@@ -69,22 +93,7 @@ struct Grid {
 
 impl Grid {
     fn new(boxes: &[BBox]) -> Grid {
-        let span = boxes.iter().fold(
-            [
-                f64::INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::NEG_INFINITY,
-            ],
-            |s, b| {
-                [
-                    s[0].min(b[0]),
-                    s[1].min(b[1]),
-                    s[2].max(b[2]),
-                    s[3].max(b[3]),
-                ]
-            },
-        );
+        let span = enclosing(boxes.iter().copied());
         let mut sizes: Vec<f64> = boxes
             .iter()
             .map(|b| (b[2] - b[0]).max(b[3] - b[1]))

@@ -57,14 +57,12 @@ fn table(r: &Report) -> String {
         "kernel", "pair (ns)", "arr. 1000 (s)", "wrong / cases"
     );
     for k in &r.kernels {
+        let wrong = format!("{} / {}", k.wrong.len(), k.degenerate_arrangements);
+        let times = format!("{:>12.0} {:>16.6}", k.pair_ns, k.arrangement_1000_seconds);
         let _ = writeln!(
             t,
-            "{:<22} {:>12.0} {:>16.6} {:>9} / {:<5} {}",
+            "{:<22} {times} {wrong:>16} {}",
             k.kernel,
-            k.pair_ns,
-            k.arrangement_1000_seconds,
-            k.wrong.len(),
-            k.degenerate_arrangements,
             k.wrong.join(" ")
         );
     }

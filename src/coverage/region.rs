@@ -352,21 +352,8 @@ impl Region {
 
     /// Axis-aligned bounding box `[xmin, ymin, xmax, ymax]`.
     pub fn bbox(&self) -> [f64; 4] {
-        self.vertices.iter().fold(
-            [
-                f64::INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::NEG_INFINITY,
-            ],
-            |b, v| {
-                [
-                    b[0].min(v[0]),
-                    b[1].min(v[1]),
-                    b[2].max(v[0]),
-                    b[3].max(v[1]),
-                ]
-            },
+        crate::arrangement::candidates::enclosing(
+            self.vertices.iter().map(|v| [v[0], v[1], v[0], v[1]]),
         )
     }
 }
