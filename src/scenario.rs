@@ -128,31 +128,39 @@ impl AgentSpec {
     }
 }
 
-/// Which density the file asks for.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum DensityKind {
+/// The density φ, tagged by its `kind`: `{"kind": "uniform"}` or
+/// `{"kind": "gaussian_mixture", "base": 0.1, "components": [...]}`. A new kind is one variant
+/// with its own fields (and its spelling in `text::DensityFields`, which reads the fields so
+/// that parse errors inside them keep their path).
+///
+/// ```
+/// use ptzcov::scenario::{DensitySpec, GaussianMixtureSpec};
+/// let d: DensitySpec = serde_json::from_str(r#"{"kind": "gaussian_mixture", "base": 0.5}"#).unwrap();
+/// assert_eq!(d, DensitySpec::GaussianMixture(GaussianMixtureSpec { base: Some(0.5), components: vec![] }));
+/// let e = serde_json::from_str::<DensitySpec>(r#"{"kind": "uniform", "base": 1}"#).unwrap_err();
+/// assert!(e.to_string().contains("`base` is not a field of kind \"uniform\""));
+/// ```
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
+#[serde(
+    tag = "kind",
+    rename_all = "snake_case",
+    try_from = "text::DensityFields"
+)]
+pub enum DensitySpec {
     /// φ ≡ 1, the paper's choice.
     #[default]
     Uniform,
     /// φ = base + Σ Gaussian bumps.
-    GaussianMixture,
+    GaussianMixture(GaussianMixtureSpec),
 }
 
-/// The density φ: `{"kind": "uniform"}` or
-/// `{"kind": "gaussian_mixture", "base": 0.1, "components": [...]}`.
-///
-/// A flat record rather than a tagged enum, so that parse errors inside `components` keep their
-/// path; validation rejects `base` and `components` for `"uniform"`.
+/// The fields of a Gaussian mixture density.
 #[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DensitySpec {
-    /// The kind.
-    pub kind: DensityKind,
-    /// Constant floor of a Gaussian mixture, ≥ 0; absent means 0.
+pub struct GaussianMixtureSpec {
+    /// Constant floor, ≥ 0; absent means 0.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub base: Option<f64>,
-    /// The bumps of a Gaussian mixture.
+    /// The bumps.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub components: Vec<DensityComponent>,
 }
@@ -257,16 +265,17 @@ impl ScenarioFile {
             out.push((format!("region[{i}][0]"), v[0]));
             out.push((format!("region[{i}][1]"), v[1]));
         }
-        let d = &self.density;
-        if let Some(base) = d.base {
-            out.push(("density.base".into(), base));
-        }
-        for (k, c) in d.components.iter().enumerate() {
-            let p = format!("density.components[{k}]");
-            out.push((format!("{p}.weight"), c.weight));
-            for (name, pair) in [("mean", c.mean), ("sigma", c.sigma)] {
-                out.push((format!("{p}.{name}[0]"), pair[0]));
-                out.push((format!("{p}.{name}[1]"), pair[1]));
+        if let DensitySpec::GaussianMixture(d) = &self.density {
+            if let Some(base) = d.base {
+                out.push(("density.base".into(), base));
+            }
+            for (k, c) in d.components.iter().enumerate() {
+                let p = format!("density.components[{k}]");
+                out.push((format!("{p}.weight"), c.weight));
+                for (name, pair) in [("mean", c.mean), ("sigma", c.sigma)] {
+                    out.push((format!("{p}.{name}[0]"), pair[0]));
+                    out.push((format!("{p}.{name}[1]"), pair[1]));
+                }
             }
         }
         let (s, g) = (&self.simulation, &self.simulation.gains);

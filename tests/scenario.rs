@@ -3,7 +3,7 @@
 
 use ptzcov::coverage::{AgentState, CameraMode, Footprint};
 use ptzcov::io::{load_scenario, read_scenario, write_atomic};
-use ptzcov::scenario::{DensityKind, ScenarioError, ScenarioFile, SimulationSettings};
+use ptzcov::scenario::{DensitySpec, ScenarioError, ScenarioFile, SimulationSettings};
 use serde_json::{Value, json};
 use std::path::Path;
 use std::process::Output;
@@ -133,7 +133,7 @@ fn shipped_data_files_validate() {
             path.display()
         );
         assert_eq!(s.swarm.camera, CameraMode::Ptz);
-        assert_eq!(s.file.density.kind, DensityKind::Uniform);
+        assert_eq!(s.file.density, DensitySpec::Uniform);
         for a in &s.swarm.agents {
             let l = a.limits;
             let paper = [
@@ -424,7 +424,7 @@ fn a_bad_density_is_reported() {
     assert_json_rejected(
         "uniform_base",
         &v,
-        &["density.base: not used by kind \"uniform\""],
+        &["density: `base` is not a field of kind \"uniform\" at line 1 column 409 (JSON)"],
     );
 }
 
@@ -628,4 +628,46 @@ fn write_atomic_replaces_the_whole_file_and_leaves_nothing_on_failure() {
         "a directory is not replaced"
     );
     assert_eq!(std::fs::read_dir(&dir).unwrap().count(), 1);
+}
+
+#[test]
+fn a_parse_error_inside_a_density_names_its_field() {
+    // The density is a tagged enum read through its fields, so errors inside them keep their
+    // path, in JSON and in TOML; a field of another kind is named too.
+    let mut v = square();
+    v["density"] = json!({"kind": "gaussian_mixture", "components": [
+        {"weight": "heavy", "mean": [1, 1], "sigma": [0.5, 0.5]}]});
+    let err = ScenarioFile::from_json(&v.to_string()).unwrap_err();
+    assert!(
+        err.problems[0]
+            .to_string()
+            .starts_with("density.components[0].weight: invalid type"),
+        "{err}"
+    );
+    let toml = "region = [[0, 0], [4, 0], [4, 4]]\nagents = []\n[density]\nkind = \"gaussian_mixture\"\ncomponents = [{ weight = 1.0, mean = [1, 1], sigma = [0.5] }]\n";
+    let err = ScenarioFile::from_toml(toml).unwrap_err();
+    assert!(
+        err.problems[0]
+            .to_string()
+            .starts_with("density.components[0].sigma"),
+        "{err}"
+    );
+    let err = ScenarioFile::from_toml(
+        "region = []\nagents = []\n[density]\nkind = \"uniform\"\ncomponents = []\n",
+    )
+    .unwrap_err();
+    assert!(
+        err.problems[0]
+            .to_string()
+            .starts_with("density: `components` is not a field of kind \"uniform\""),
+        "{err}"
+    );
+    v["density"] = json!({"kind": "gaussian_mixture", "base": 1, "sigma": 2});
+    let err = ScenarioFile::from_json(&v.to_string()).unwrap_err();
+    assert!(
+        err.problems[0]
+            .to_string()
+            .contains("unknown field `sigma`"),
+        "{err}"
+    );
 }

@@ -11,7 +11,7 @@ use libfuzzer_sys::fuzz_target;
 use ptzcov::cli::eval::{check_report, report_json};
 use ptzcov::{Kernel, Partition};
 use ptzcov::coverage::CameraMode;
-use ptzcov::scenario::{AgentSpec, ScenarioFile};
+use ptzcov::scenario::{AgentSpec, DensitySpec, ScenarioFile};
 use std::f64::consts::PI;
 
 /// A value between `lo` and `hi`, or now and then any double.
@@ -101,7 +101,7 @@ fuzz_target!(|data: &[u8]| {
     let Some(file) = scenario(data) else { return };
     // Cost is not what this target is about: big swarms and Gaussian densities are for the
     // benchmarks and the density tests.
-    if file.agents.len() > 12 || !file.density.components.is_empty() {
+    if file.agents.len() > 12 || file.density != DensitySpec::Uniform {
         return;
     }
     let Ok(scenario) = file.validate() else {

@@ -12,7 +12,7 @@
 //! - |∂f/∂X_k| ≤ 1.54/(3w) for a state range of width w (z_max − z_min, h_max, δ_max − δ_min), so
 //!   |∂H/∂X_k| ≤ G_k = 16π·Φ·V·R + 0.52·M/w (boundary terms, then the quality term).
 
-use super::{DensityKind, Problem, ScenarioFile};
+use super::{DensitySpec, Problem, ScenarioFile};
 use crate::coverage::Region;
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -64,10 +64,10 @@ impl AgentBounds {
 
 /// Bounds of φ: its supremum Φ and its mass M over Ω.
 fn density_bounds(file: &ScenarioFile, area: f64) -> (f64, f64) {
-    let d = &file.density;
-    if d.kind == DensityKind::Uniform {
-        return (1.0, area);
-    }
+    let d = match &file.density {
+        DensitySpec::Uniform => return (1.0, area),
+        DensitySpec::GaussianMixture(g) => g,
+    };
     let base = d.base.unwrap_or(0.0);
     let sup = base + d.components.iter().map(|c| c.weight).sum::<f64>();
     let bumps: f64 = d
@@ -80,7 +80,9 @@ fn density_bounds(file: &ScenarioFile, area: f64) -> (f64, f64) {
 
 /// The density field to name when φ is too large: the base or the heaviest component's weight.
 fn heaviest(file: &ScenarioFile, area: f64) -> String {
-    let d = &file.density;
+    let DensitySpec::GaussianMixture(d) = &file.density else {
+        return "density".into();
+    };
     let base = d.base.unwrap_or(0.0) * area;
     let best = d
         .components

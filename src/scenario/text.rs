@@ -1,7 +1,9 @@
 //! Scenario text: JSON and TOML parsing whose errors carry the field path, line and column;
 //! writing that parses back to an equal file; and a reader for `[x, y]` pairs.
 
-use super::{Problem, ScenarioError, ScenarioFile};
+use super::{
+    DensityComponent, DensitySpec, GaussianMixtureSpec, Problem, ScenarioError, ScenarioFile,
+};
 use serde::Deserialize;
 use serde::de::{self, Deserializer, IgnoredAny, SeqAccess, Visitor};
 use std::fmt;
@@ -119,4 +121,45 @@ pub(super) fn pair<'de, D: Deserializer<'de>>(d: D) -> Result<[f64; 2], D::Error
 
 pub(super) fn pairs<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<[f64; 2]>, D::Error> {
     Vec::<Pair>::deserialize(d).map(|v| v.into_iter().map(|p| p.0).collect())
+}
+
+/// The kinds of [`DensitySpec`], as files spell them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub(super) enum DensityKind {
+    Uniform,
+    GaussianMixture,
+}
+
+/// Every field any density kind has, read directly (an internally tagged enum would buffer the
+/// fields and lose the path of an error inside them); [`DensitySpec`] is made from it and
+/// refuses the fields its kind does not have.
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+pub(super) struct DensityFields {
+    kind: DensityKind,
+    #[serde(default)]
+    base: Option<f64>,
+    #[serde(default)]
+    components: Option<Vec<DensityComponent>>,
+}
+
+impl TryFrom<DensityFields> for DensitySpec {
+    type Error = String;
+
+    fn try_from(d: DensityFields) -> Result<Self, String> {
+        let unused =
+            |field: &str, kind: &str| format!("`{field}` is not a field of kind \"{kind}\"");
+        match d.kind {
+            DensityKind::Uniform => match (d.base, d.components) {
+                (Some(_), _) => Err(unused("base", "uniform")),
+                (_, Some(_)) => Err(unused("components", "uniform")),
+                (None, None) => Ok(DensitySpec::Uniform),
+            },
+            DensityKind::GaussianMixture => Ok(DensitySpec::GaussianMixture(GaussianMixtureSpec {
+                base: d.base,
+                components: d.components.unwrap_or_default(),
+            })),
+        }
+    }
 }

@@ -5,7 +5,7 @@
 //! every field is valid on its own.
 
 use super::SimulationSettings;
-use super::{AgentSpec, DensityKind, DensitySpec, Problem, ScenarioError, ScenarioFile};
+use super::{AgentSpec, DensitySpec, Problem, ScenarioError, ScenarioFile};
 use crate::coverage::Uniform;
 use crate::coverage::{Agent, CameraMode, Density, GaussianBump, GaussianMixture, Region, Swarm};
 use std::f64::consts::FRAC_PI_2;
@@ -113,26 +113,18 @@ impl ScenarioFile {
 
 /// φ as the file describes it; meaningful only if no problem was reported.
 fn density(d: &DensitySpec, problems: &mut Problems) -> Arc<dyn Density> {
-    match d.kind {
-        DensityKind::Uniform => {
-            if d.base.is_some() {
-                problems.push("density.base", "not used by kind \"uniform\"");
-            }
-            if !d.components.is_empty() {
-                problems.push("density.components", "not used by kind \"uniform\"");
-            }
-            Arc::new(Uniform)
-        }
-        DensityKind::GaussianMixture => {
-            let base = d.base.unwrap_or(0.0);
+    match d {
+        DensitySpec::Uniform => Arc::new(Uniform),
+        DensitySpec::GaussianMixture(g) => {
+            let base = g.base.unwrap_or(0.0);
             problems.non_negative("density.base", base);
-            for (k, c) in d.components.iter().enumerate() {
+            for (k, c) in g.components.iter().enumerate() {
                 let p = format!("density.components[{k}]");
                 problems.non_negative(&format!("{p}.weight"), c.weight);
                 problems.positive(&format!("{p}.sigma[0]"), c.sigma[0]);
                 problems.positive(&format!("{p}.sigma[1]"), c.sigma[1]);
             }
-            let bumps = d.components.iter().map(|c| GaussianBump {
+            let bumps = g.components.iter().map(|c| GaussianBump {
                 weight: c.weight,
                 mean: c.mean,
                 sigma: c.sigma,

@@ -10,6 +10,7 @@ use ptzcov::coverage::check::{check_component, check_gradient};
 use ptzcov::coverage::{AgentState, GaussianMixture, Partition, Swarm, gradient};
 use ptzcov::io::load_scenario;
 use ptzcov::kernel::Kernel;
+use ptzcov::scenario::{DensityComponent, DensitySpec, ScenarioFile};
 use std::f64::consts::PI;
 use std::path::PathBuf;
 
@@ -63,10 +64,12 @@ fn reference_objective(s: &Swarm, d: &GaussianMixture) -> f64 {
 /// The Gaussian mixture of a scenario.
 fn mixture(name: &str) -> GaussianMixture {
     let file = ptzcov::io::read_scenario(&case(name)).expect("a scenario file");
+    let DensitySpec::GaussianMixture(d) = file.density else {
+        panic!("{name}: a Gaussian mixture")
+    };
     GaussianMixture {
-        base: file.density.base.unwrap_or(0.0),
-        bumps: file
-            .density
+        base: d.base.unwrap_or(0.0),
+        bumps: d
             .components
             .iter()
             .map(|c| ptzcov::coverage::GaussianBump {
@@ -365,11 +368,17 @@ fn a_wrong_gradient_still_fails_near_an_event() {
 #[test]
 fn density_outside_its_range_is_a_named_error() {
     let file = ptzcov::io::read_scenario(&case("density_weight_1e308_hang")).unwrap();
+    fn components(f: &mut ScenarioFile) -> &mut Vec<DensityComponent> {
+        match &mut f.density {
+            DensitySpec::GaussianMixture(d) => &mut d.components,
+            DensitySpec::Uniform => panic!("a Gaussian mixture"),
+        }
+    }
     let mut twice = file.clone();
-    let c = twice.density.components[0];
-    twice.density.components.push(c);
+    let c = components(&mut twice)[0];
+    components(&mut twice).push(c);
     let mut narrow = file.clone();
-    narrow.density.components[0].sigma[1] = 1e-200;
+    components(&mut narrow)[0].sigma[1] = 1e-200;
     for (f, field, says) in [
         (twice, "density.components[1].weight", "largest f64"),
         (narrow, "density.components[0].sigma[1]", "supported range"),
