@@ -13,11 +13,11 @@
 //!
 //! | module | what it computes | paper |
 //! |---|---|---|
-//! | [`scenario`], [`scenario::ranges`] | scenario files (JSON/TOML), validation with one message per problem, the supported ranges | — |
+//! | [`scenario`], [`scenario::ranges`] | scenario files (JSON/TOML), the density as a tagged enum, validation with one message per problem, the supported ranges | — |
 //! | [`coverage::camera`] | agent state and limits, sensing footprint a, b, q_c, guaranteed ellipse, boundary Jacobians | eqs. (2)–(6), (9), (23)–(27) |
 //! | [`coverage::quality`], [`coverage::density`], [`coverage::region`], [`coverage::swarm`] | quality f and its derivatives, density φ, Ω, the swarm | eqs. (12)–(13), (14) |
 //! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides, `orient2d`; the [`kernel::ConicKernel`] seam with the certified [`kernel::Kernel`] and the plain [`kernel::FloatKernel`] | — |
-//! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, the order around each vertex, and its invariants ([`arrangement::check`], with `Partition::check`) | — |
+//! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, in six named phases (curves, incidences, order, vertices, split, placement; one file each); the order around each vertex, and its invariants ([`arrangement::check`], with `Partition::check`) | — |
 //! | [`coverage::frame`] | the local frame the model is evaluated in (origin: Ω's first vertex), densities and drawings in user coordinates | — |
 //! | [`coverage::partition`] | cells W_i, common regions W_c^l, neutral region O, areas by Green's theorem about each region's own point, H | eqs. (14)–(18) |
 //! | [`coverage::loops`] | the regions' boundary loops, their orientation from exact predicates, the pieces of each cell | — |
