@@ -154,6 +154,16 @@ impl Edge {
     }
 }
 
+/// A boundary integral summed per label ([`Partition::integrate`]).
+struct ByLabel {
+    /// Per cell W_i.
+    cells: Vec<f64>,
+    /// Per common region.
+    commons: Vec<f64>,
+    /// The neutral region.
+    neutral: f64,
+}
+
 /// Every label's reference point ([`Partition::reference`]), looked up once.
 struct References {
     cells: Vec<[f64; 2]>,
@@ -375,7 +385,8 @@ impl Partition {
                 Curve::Segment(_) => [p.edge_area(e, refs.of(sides[0])), 0.0],
             }
         });
-        (self.cell_area, self.common_area, self.neutral_area) = area;
+        (self.cell_area, self.common_area, self.neutral_area) =
+            (area.cells, area.commons, area.neutral);
     }
 
     /// ∫φ over each cell and common region: the areas scaled for a constant density, else
@@ -387,11 +398,11 @@ impl Partition {
             return;
         }
         let local = self.frame.density(density);
-        let (cells, commons, _) = self.integrate(&mut |e, _| {
+        let mass = self.integrate(&mut |e, _| {
             let v = self.edge_density(e, &local);
             [v, v]
         });
-        (self.cell_mass, self.common_mass) = (cells, commons);
+        (self.cell_mass, self.common_mass) = (mass.cells, mass.commons);
     }
 
     /// The point the area of `label` is taken about: the centre of the ellipse of its agent (of
@@ -473,13 +484,12 @@ impl Partition {
     /// Sums a boundary integral over each label: `f(e, [left, right])` gives sub-arc `e`'s
     /// integral for its left and its right label; the first is added to the left label, the
     /// second subtracted from the right one.
-    fn integrate(
-        &self,
-        f: &mut dyn FnMut(usize, [Label; 2]) -> [f64; 2],
-    ) -> (Vec<f64>, Vec<f64>, f64) {
-        let mut cells = vec![0.0; self.quality.len()];
-        let mut commons = vec![0.0; self.common.len()];
-        let mut neutral = 0.0;
+    fn integrate(&self, f: &mut dyn FnMut(usize, [Label; 2]) -> [f64; 2]) -> ByLabel {
+        let mut sum = ByLabel {
+            cells: vec![0.0; self.quality.len()],
+            commons: vec![0.0; self.common.len()],
+            neutral: 0.0,
+        };
         for (e, &[l, r]) in self.sides.iter().enumerate() {
             if l == r {
                 continue;
@@ -487,14 +497,14 @@ impl Partition {
             let v = f(e, [l, r]);
             for (label, v) in [(l, v[0]), (r, -v[1])] {
                 match label {
-                    Label::Cell(i) => cells[i] += v,
-                    Label::Common(k) => commons[k] += v,
-                    Label::Neutral => neutral += v,
+                    Label::Cell(i) => sum.cells[i] += v,
+                    Label::Common(k) => sum.commons[k] += v,
+                    Label::Neutral => sum.neutral += v,
                     Label::Outside => {}
                 }
             }
         }
-        (cells, commons, neutral)
+        sum
     }
 
     /// The coverage–quality objective H = Σ f_i ∫_{W_i} φ + Σ f^l ∫_{W_c^l} φ (eq. 17).
