@@ -27,16 +27,21 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
         panic!("Arrangement::check: {e}");
     }
     for (c, curve) in arr.curves().iter().enumerate() {
-        let edges = &curve.edges();
+        let edges = curve.edges();
         assert!(!edges.is_empty(), "curve {c} has no sub-arc");
         for w in edges.windows(2) {
             let (e, f) = (&arr.edges()[w[0]], &arr.edges()[w[1]]);
             assert_eq!(
-                e.to(), f.from(),
+                e.to(),
+                f.from(),
                 "curve {c}: sub-arcs {} and {} do not meet",
-                w[0], w[1]
+                w[0],
+                w[1]
             );
-            assert!(e.end() <= f.start() + 1e-9, "curve {c}: sub-arcs out of order");
+            assert!(
+                e.end() <= f.start() + 1e-9,
+                "curve {c}: sub-arcs out of order"
+            );
         }
         let (first, last) = (&arr.edges()[edges[0]], &arr.edges()[*edges.last().unwrap()]);
         if matches!(curve.curve(), Curve::Ellipse(_)) {
@@ -64,10 +69,16 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
     for (v, vertex) in arr.vertices().iter().enumerate() {
         for p in vertex.passages() {
             if let Some(e) = p.arriving {
-                assert_eq!((arr.edges()[e].curve(), arr.edges()[e].to()), (p.curve, Some(v)));
+                assert_eq!(
+                    (arr.edges()[e].curve(), arr.edges()[e].to()),
+                    (p.curve, Some(v))
+                );
             }
             if let Some(e) = p.leaving {
-                assert_eq!((arr.edges()[e].curve(), arr.edges()[e].from()), (p.curve, Some(v)));
+                assert_eq!(
+                    (arr.edges()[e].curve(), arr.edges()[e].from()),
+                    (p.curve, Some(v))
+                );
             }
         }
     }

@@ -7,7 +7,7 @@ mod common;
 
 use arbitrary::Unstructured;
 use libfuzzer_sys::fuzz_target;
-use ptzcov::kernel::{Ellipse, EllipseIntersection, Kernel};
+use ptzcov::kernel::{ConicKernel, Ellipse, EllipseIntersection, Kernel};
 
 fn ellipse(u: &mut Unstructured) -> arbitrary::Result<Option<Ellipse>> {
     let [cx, cy, m11, m12, m21, m22] = common::doubles::<6>(u)?;

@@ -9,9 +9,9 @@ mod common;
 use arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use ptzcov::cli::eval::{check_report, report_json};
-use ptzcov::{Kernel, Partition};
 use ptzcov::coverage::CameraMode;
 use ptzcov::scenario::{AgentSpec, DensitySpec, ScenarioFile};
+use ptzcov::{Kernel, Partition};
 use std::f64::consts::PI;
 
 /// A value between `lo` and `hi`, or now and then any double.
@@ -114,6 +114,9 @@ fuzz_target!(|data: &[u8]| {
     let kernel = Kernel::new();
     let p = Partition::new(&scenario.swarm, &kernel);
     if let Err(e) = p.check(&kernel) {
-        panic!("Partition::check: {e}\n{}", file.to_json().unwrap_or_default());
+        panic!(
+            "Partition::check: {e}\n{}",
+            file.to_json().unwrap_or_default()
+        );
     }
 });
