@@ -13,11 +13,11 @@
 //!
 //! | module | what it computes | paper |
 //! |---|---|---|
-//! | [`scenario`], [`scenario::ranges`] | scenario files (JSON/TOML), validation with one message per problem, the supported ranges | — |
+//! | [`scenario`], [`scenario::ranges`] | scenario files (JSON/TOML), the density as a tagged enum, validation with one message per problem, the supported ranges | — |
 //! | [`coverage::camera`] | agent state and limits, sensing footprint a, b, q_c, guaranteed ellipse, boundary Jacobians | eqs. (2)–(6), (9), (23)–(27) |
 //! | [`coverage::quality`], [`coverage::density`], [`coverage::region`], [`coverage::swarm`] | quality f and its derivatives, density φ, Ω, the swarm | eqs. (12)–(13), (14) |
 //! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides, `orient2d`; the [`kernel::ConicKernel`] seam with the certified [`kernel::Kernel`] and the plain [`kernel::FloatKernel`] | — |
-//! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, the order around each vertex, and its invariants ([`arrangement::check`], with `Partition::check`) | — |
+//! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, in six named phases (curves, incidences, order, vertices, split, placement; one file each); the order around each vertex, and its invariants ([`arrangement::check`], with `Partition::check`) | — |
 //! | [`coverage::frame`] | the local frame the model is evaluated in (origin: Ω's first vertex), densities and drawings in user coordinates | — |
 //! | [`coverage::partition`] | cells W_i, common regions W_c^l, neutral region O, areas by Green's theorem about each region's own point, H | eqs. (14)–(18) |
 //! | [`coverage::loops`] | the regions' boundary loops, their orientation from exact predicates, the pieces of each cell | — |
@@ -30,8 +30,28 @@
 //! | [`sim`] | the simulator: the projected flow Ẋ = Π(K·∇H) integrated adaptively (Runge–Kutta–Chebyshev, events located, H safeguarded), or fixed or monotone explicit steps | eqs. (7)–(11), (18)–(22) |
 //! | [`plot`], [`plot::partition`], [`plot::arcs`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t); the regions' boundaries as exact arc records for other back ends (the Python bindings in `python/`) | Figs. 2–5 |
 //! | [`io`], [`io::output`] | scenario and ellipse-list files, a run's files, outputs written all or nothing | — |
-//! | [`cli`] | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
-//! | [`benchmark`], [`workload`] | quick timings and the seeded benchmark workloads | — |
+//! | `cli` (feature `cli`, on by default; not public API) | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
+//! | `benchmark` (feature `cli`), `workload` (not public API) | quick timings, the plain kernel against the certified one, the degenerate fixtures' reader; the seeded benchmark workloads | — |
+//!
+//! ## Using the library
+//!
+//! The types a user needs are re-exported here: load a [`Scenario`], build the [`Partition`] of
+//! its [`Swarm`] with a [`Kernel`] (any [`ConicKernel`]; [`FloatKernel`] shows what exactness
+//! buys), read H ([`Partition::objective`]) and [`gradient()`], or [`simulate`] a run. `examples/`
+//! has one program per use (`cargo run --example NAME`); ARCHITECTURE.md explains the layers.
+//!
+//! ```
+//! use ptzcov::{ConicKernel, Kernel, Partition};
+//! let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_II.json");
+//! let scenario = ptzcov::io::load_scenario(&path).unwrap();
+//! let kernel = Kernel::new();
+//! let p = Partition::new(&scenario.swarm, &kernel);
+//! assert!(p.objective() > 0.0);
+//! assert_eq!(p.check(&kernel), Ok(()));
+//! let g = ptzcov::gradient(&p, &scenario.swarm);
+//! assert_eq!(g.len(), scenario.swarm.agents.len());
+//! assert!(kernel.counters().filter(ptzcov::kernel::Predicate::Pair) > 0);
+//! ```
 //!
 //! ## Equation numbers
 //!
@@ -47,7 +67,11 @@
 #![deny(missing_docs)]
 
 pub mod arrangement;
+#[cfg(feature = "cli")]
+#[doc(hidden)]
 pub mod benchmark;
+#[cfg(feature = "cli")]
+#[doc(hidden)]
 pub mod cli;
 pub mod coverage;
 pub mod io;
@@ -55,4 +79,13 @@ pub mod kernel;
 pub mod plot;
 pub mod scenario;
 pub mod sim;
+#[doc(hidden)]
 pub mod workload;
+
+pub use arrangement::Arrangement;
+pub use coverage::{
+    AgentGradient, AgentLimits, AgentState, CameraMode, Density, Partition, Region, Swarm, gradient,
+};
+pub use kernel::{ConicKernel, Ellipse, FloatKernel, Kernel};
+pub use scenario::{Scenario, ScenarioError};
+pub use sim::{Run, Settings, simulate};

@@ -51,6 +51,21 @@ fn table(r: &Report) -> String {
             b.rel_error
         );
     }
+    let _ = writeln!(
+        t,
+        "{:<22} {:>12} {:>16} {:>16}",
+        "kernel", "pair (ns)", "arr. 1000 (s)", "wrong / cases"
+    );
+    for k in &r.kernels {
+        let wrong = format!("{} / {}", k.wrong.len(), k.degenerate_arrangements);
+        let times = format!("{:>12.0} {:>16.6}", k.pair_ns, k.arrangement_1000_seconds);
+        let _ = writeln!(
+            t,
+            "{:<22} {times} {wrong:>16} {}",
+            k.kernel,
+            k.wrong.join(" ")
+        );
+    }
     t
 }
 
@@ -67,7 +82,7 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
             super::load(&data.join(file))?.swarm,
         ));
     }
-    let report = quick(&cases);
+    let report = quick(&cases).map_err(|e| Failure::bad_input(vec![e]))?;
     super::print(&if args.json {
         super::to_json(&report)?
     } else {

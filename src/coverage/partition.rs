@@ -7,12 +7,12 @@
 use super::density::Density;
 use super::frame::Frame;
 use super::integrals::{
-    ArcGreen, ellipse_arc_area, ellipse_arc_density, segment_area, segment_density,
+    ArcGreen, ArcSpan, ellipse_arc_area, ellipse_arc_density, segment_area, segment_density,
 };
 use super::region::Region;
 use super::swarm::Swarm;
-use crate::arrangement::{Arrangement, Passage, Placement};
-use crate::kernel::{Counters, Curve, Ellipse, Kernel};
+use crate::arrangement::{Arrangement, Edge, Passage, Placement};
+use crate::kernel::{ConicKernel, Counters, Curve, Ellipse};
 use std::collections::BTreeMap;
 
 /// What lies on one side of a sub-arc.
@@ -43,33 +43,125 @@ pub struct CommonRegion {
 pub struct Partition {
     /// The frame its geometry is in: the arrangement's coordinates are local
     /// ([`Frame::to_user`] maps them back).
-    pub frame: Frame,
+    pub(crate) frame: Frame,
     /// The arrangement of the guaranteed ellipses and ∂Ω, in local coordinates.
-    pub arrangement: Arrangement,
+    pub(crate) arrangement: Arrangement,
     /// For each agent, the arrangement curve of its guaranteed ellipse (`None`: empty region).
-    pub curve_of_agent: Vec<Option<usize>>,
+    pub(crate) curve_of_agent: Vec<Option<usize>>,
     /// For every sub-arc, the labels `[left, right]` of its two sides.
-    pub sides: Vec<[Label; 2]>,
+    pub(crate) sides: Vec<[Label; 2]>,
     /// Common regions, sorted by their agent lists.
-    pub common: Vec<CommonRegion>,
+    pub(crate) common: Vec<CommonRegion>,
     /// f_i per agent.
-    pub quality: Vec<f64>,
+    pub(crate) quality: Vec<f64>,
     /// |W_i| per agent.
-    pub cell_area: Vec<f64>,
+    pub(crate) cell_area: Vec<f64>,
     /// |W_c^l| per common region.
-    pub common_area: Vec<f64>,
+    pub(crate) common_area: Vec<f64>,
     /// |O|.
-    pub neutral_area: f64,
+    pub(crate) neutral_area: f64,
     /// |Ω| ([`Region::area`]).
-    pub region_area: f64,
+    pub(crate) region_area: f64,
     /// ∫_{W_i} φ per agent (equal to `cell_area` for φ = 1).
-    pub cell_mass: Vec<f64>,
+    pub(crate) cell_mass: Vec<f64>,
     /// ∫_{W_c^l} φ per common region.
-    pub common_mass: Vec<f64>,
+    pub(crate) common_mass: Vec<f64>,
     /// The kernel's counters for building this partition.
-    pub counters: Counters,
+    pub(crate) counters: Counters,
     /// Ω's first vertex (local): the point the neutral region's area is taken about.
     anchor: [f64; 2],
+}
+
+impl Partition {
+    /// The frame its geometry is in: the arrangement's coordinates are local
+    /// ([`Frame::to_user`] maps them back).
+    pub fn frame(&self) -> Frame {
+        self.frame
+    }
+
+    /// The arrangement of the guaranteed ellipses and ∂Ω, in local coordinates.
+    pub fn arrangement(&self) -> &Arrangement {
+        &self.arrangement
+    }
+
+    /// For each agent, the arrangement curve of its guaranteed ellipse (`None`: empty region).
+    pub fn curve_of_agent(&self) -> &[Option<usize>] {
+        &self.curve_of_agent
+    }
+
+    /// For every sub-arc, the labels `[left, right]` of its two sides.
+    pub fn sides(&self) -> &[[Label; 2]] {
+        &self.sides
+    }
+
+    /// Common regions, sorted by their agent lists.
+    pub fn common(&self) -> &[CommonRegion] {
+        &self.common
+    }
+
+    /// f_i per agent.
+    pub fn quality(&self) -> &[f64] {
+        &self.quality
+    }
+
+    /// |W_i| per agent.
+    pub fn cell_area(&self) -> &[f64] {
+        &self.cell_area
+    }
+
+    /// |W_c^l| per common region.
+    pub fn common_area(&self) -> &[f64] {
+        &self.common_area
+    }
+
+    /// |O|.
+    pub fn neutral_area(&self) -> f64 {
+        self.neutral_area
+    }
+
+    /// |Ω| ([`Region::area`]).
+    pub fn region_area(&self) -> f64 {
+        self.region_area
+    }
+
+    /// ∫_{W_i} φ per agent (equal to `cell_area` for φ = 1).
+    pub fn cell_mass(&self) -> &[f64] {
+        &self.cell_mass
+    }
+
+    /// ∫_{W_c^l} φ per common region.
+    pub fn common_mass(&self) -> &[f64] {
+        &self.common_mass
+    }
+
+    /// The kernel's counters for building this partition.
+    pub fn counters(&self) -> Counters {
+        self.counters
+    }
+}
+
+// The arrangement knows nothing of the integrals (it is below `coverage`): the bridge from a
+// sub-arc to an arc span lives here.
+impl Edge {
+    /// The parameter range with the cosines and sines at its ends (meaningful on an ellipse).
+    pub fn span(&self) -> ArcSpan {
+        ArcSpan {
+            start: self.start,
+            end: self.end,
+            start_cs: self.cos_sin[0],
+            end_cs: self.cos_sin[1],
+        }
+    }
+}
+
+/// A boundary integral summed per label ([`Partition::integrate`]).
+struct ByLabel {
+    /// Per cell W_i.
+    cells: Vec<f64>,
+    /// Per common region.
+    commons: Vec<f64>,
+    /// The neutral region.
+    neutral: f64,
 }
 
 /// Every label's reference point ([`Partition::reference`]), looked up once.
@@ -101,6 +193,16 @@ impl References {
     }
 }
 
+/// What a partition is built from, in one frame: `region` and `ellipses` in its local
+/// coordinates, `quality` one per agent, `density` the user's (evaluated at user points).
+struct Input<'a> {
+    frame: Frame,
+    region: &'a Region,
+    ellipses: &'a [Option<Ellipse>],
+    quality: Vec<f64>,
+    density: &'a dyn Density,
+}
+
 /// Labels the sides of sub-arcs from the agents covering them (eqs. 14–16).
 struct Labeller<'a> {
     arr: &'a Arrangement,
@@ -109,7 +211,49 @@ struct Labeller<'a> {
 }
 
 impl Labeller<'_> {
-    fn label(&mut self, curves: impl Iterator<Item = usize> + Clone) -> Label {
+    /// The labels `[left, right]` of every sub-arc of `arr`, and the common regions, numbered in
+    /// order of their agent lists.
+    fn label(arr: &Arrangement, quality: &[f64]) -> (Vec<[Label; 2]>, Vec<CommonRegion>) {
+        let mut lab = Labeller {
+            arr,
+            quality,
+            common: BTreeMap::new(),
+        };
+        let mut sides: Vec<[Label; 2]> = (0..arr.edges.len()).map(|e| lab.sides(e)).collect();
+        let remap: BTreeMap<usize, usize> = (lab.common.values().enumerate())
+            .map(|(k, &old)| (old, k))
+            .collect();
+        for l in sides.iter_mut().flatten() {
+            if let Label::Common(k) = l {
+                *k = remap[k];
+            }
+        }
+        let common = (lab.common.into_keys())
+            .map(|agents| CommonRegion {
+                quality: quality[agents[0]],
+                agents,
+            })
+            .collect();
+        (sides, common)
+    }
+
+    /// The labels of the two sides of sub-arc `e`.
+    fn sides(&mut self, e: usize) -> [Label; 2] {
+        let ed = &self.arr.edges[e];
+        let inside = self.arr.inside(e).iter().copied();
+        match (ed.placement, self.arr.curves[ed.curve].curve) {
+            (Placement::Outside, _) => [Label::Outside, Label::Outside],
+            (Placement::Boundary, _) => [self.of(inside), Label::Outside],
+            (Placement::Inside, Curve::Ellipse(_)) => [
+                self.of(inside.clone().chain(std::iter::once(ed.curve))),
+                self.of(inside),
+            ],
+            (Placement::Inside, Curve::Segment(_)) => unreachable!("segments lie on ∂Ω"),
+        }
+    }
+
+    /// The label of the points inside exactly `curves`.
+    fn of(&mut self, curves: impl Iterator<Item = usize> + Clone) -> Label {
         let owners = curves.flat_map(|c| self.arr.curves[c].owners.iter().copied());
         // One pass for the best quality and how many agents attain it; the tied agents are
         // collected only for a common region (rare).
@@ -147,122 +291,89 @@ impl Partition {
     /// let swarm = Swarm::new(omega, vec![Agent { state, limits }], CameraMode::Ptz);
     /// let p = Partition::new(&swarm, &Kernel::new());
     /// let r = 0.5f64.tan() - 0.1; // a disk of radius z·tan δ − r
-    /// assert!((p.cell_area[0] - std::f64::consts::PI * r * r).abs() < 1e-12);
+    /// assert!((p.cell_area()[0] - std::f64::consts::PI * r * r).abs() < 1e-12);
     /// ```
-    pub fn new(swarm: &Swarm, kernel: &Kernel) -> Partition {
-        let quality: Vec<f64> = (0..swarm.agents.len()).map(|i| swarm.quality(i)).collect();
+    pub fn new<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Partition {
         let (frame, region) = swarm.frame();
-        Partition::build_in(
+        let input = Input {
             frame,
-            &region,
-            &swarm.guaranteed_ellipses_in(&frame),
-            quality,
-            &*swarm.density,
-            kernel,
-        )
+            region: &region,
+            ellipses: &swarm.guaranteed_ellipses_in(&frame),
+            quality: (0..swarm.agents.len()).map(|i| swarm.quality(i)).collect(),
+            density: &*swarm.density,
+        };
+        Partition::assemble(input, kernel)
     }
 
     /// The partition of `region` by the guaranteed ellipses `ellipses` (`None`: empty) with
     /// qualities `quality`, one per agent, all in the user's coordinates.
-    pub fn build(
+    pub fn build<K: ConicKernel + ?Sized>(
         region: &Region,
         ellipses: &[Option<Ellipse>],
         quality: Vec<f64>,
         density: &dyn Density,
-        kernel: &Kernel,
+        kernel: &K,
     ) -> Partition {
-        Partition::build_in(
-            Frame::identity(),
+        let frame = Frame::identity();
+        let input = Input {
+            frame,
             region,
             ellipses,
             quality,
             density,
-            kernel,
-        )
+        };
+        Partition::assemble(input, kernel)
     }
 
-    /// [`Partition::build`] with `region` and `ellipses` given in `frame`'s local coordinates;
-    /// `density` is the user's (it is evaluated at user points).
-    pub fn build_in(
-        frame: Frame,
-        region: &Region,
-        ellipses: &[Option<Ellipse>],
-        quality: Vec<f64>,
-        density: &dyn Density,
-        kernel: &Kernel,
-    ) -> Partition {
+    /// Builds the partition in three steps: the arrangement of the ellipses and ∂Ω, the labels
+    /// of every sub-arc's sides (eqs. 14–16), the areas and masses by Green's theorem. In debug
+    /// builds with a certified kernel, its invariants are checked ([`Partition::check`]).
+    fn assemble<K: ConicKernel + ?Sized>(input: Input, kernel: &K) -> Partition {
         let before = kernel.counters();
-        let input: Vec<_> = ellipses
-            .iter()
-            .enumerate()
+        let owned: Vec<_> = (input.ellipses.iter().enumerate())
             .filter_map(|(i, e)| e.map(|e| (e, i)))
             .collect();
-        let edges = region.edges();
-        let arrangement = Arrangement::build_unchecked(kernel, &input, Some(&edges));
-        let mut lab = Labeller {
-            arr: &arrangement,
-            quality: &quality,
-            common: BTreeMap::new(),
-        };
-        let mut sides = Vec::with_capacity(arrangement.edges.len());
-        for (k, e) in arrangement.edges.iter().enumerate() {
-            let inside = arrangement.inside(k).iter().copied();
-            let s = match (e.placement, arrangement.curves[e.curve].curve) {
-                (Placement::Outside, _) => [Label::Outside, Label::Outside],
-                (Placement::Boundary, _) => [lab.label(inside), Label::Outside],
-                (Placement::Inside, Curve::Ellipse(_)) => [
-                    lab.label(inside.clone().chain(std::iter::once(e.curve))),
-                    lab.label(inside),
-                ],
-                (Placement::Inside, Curve::Segment(_)) => unreachable!("segments lie on ∂Ω"),
-            };
-            sides.push(s);
-        }
-        // Number the common regions in order of their agent lists.
-        let remap: BTreeMap<usize, usize> = lab
-            .common
-            .values()
-            .enumerate()
-            .map(|(k, &old)| (old, k))
-            .collect();
-        let common: Vec<CommonRegion> = lab
-            .common
-            .keys()
-            .map(|a| CommonRegion {
-                agents: a.clone(),
-                quality: quality[a[0]],
-            })
-            .collect();
-        for s in sides.iter_mut() {
-            for l in s.iter_mut() {
-                if let Label::Common(k) = l {
-                    *k = remap[k];
-                }
-            }
-        }
-        let n = ellipses.len();
-        let mut curve_of_agent = vec![None; n];
-        for (k, &(_, agent)) in input.iter().enumerate() {
+        let edges = input.region.edges();
+        let arrangement = Arrangement::build_unchecked(kernel, &owned, Some(&edges));
+        let (sides, common) = Labeller::label(&arrangement, &input.quality);
+        let mut curve_of_agent = vec![None; input.ellipses.len()];
+        for (k, &(_, agent)) in owned.iter().enumerate() {
             curve_of_agent[agent] = Some(arrangement.curve_of_input[k]);
         }
+        let n = input.ellipses.len();
         let mut p = Partition {
-            frame,
+            frame: input.frame,
             arrangement,
             curve_of_agent,
             sides,
+            common_area: vec![0.0; common.len()],
             common,
-            quality,
+            quality: input.quality,
             cell_area: vec![0.0; n],
-            common_area: Vec::new(),
             neutral_area: 0.0,
-            region_area: region.area(),
+            region_area: input.region.area(),
             cell_mass: Vec::new(),
             common_mass: Vec::new(),
             counters: Counters::default(),
-            anchor: region.vertices()[0],
+            anchor: input.region.vertices()[0],
         };
-        p.common_area = vec![0.0; p.common.len()];
-        let refs = References::new(&p);
+        p.measure_areas();
+        p.measure_masses(input.density);
+        p.counters = kernel.counters().since(&before);
+        #[cfg(debug_assertions)]
+        if kernel.is_certified() {
+            // A fresh kernel, so the checks are not counted as the build's work.
+            if let Err(e) = p.check(&crate::kernel::Kernel::new()) {
+                panic!("partition invariant violated: {e}");
+            }
+        }
+        p
+    }
+
+    /// |W_i|, |W_c^l| and |O| by Green's theorem, each label's about its own point.
+    fn measure_areas(&mut self) {
+        let refs = References::new(self);
+        let p = &*self;
         let area = p.integrate(&mut |e, sides| {
             let ed = &p.arrangement.edges[e];
             match &p.arrangement.curves[ed.curve].curve {
@@ -274,31 +385,24 @@ impl Partition {
                 Curve::Segment(_) => [p.edge_area(e, refs.of(sides[0])), 0.0],
             }
         });
-        (p.cell_area, p.common_area, p.neutral_area) = area;
-        match density.constant() {
-            Some(c) => {
-                p.cell_mass = p.cell_area.iter().map(|a| c * a).collect();
-                p.common_mass = p.common_area.iter().map(|a| c * a).collect();
-            }
-            None => {
-                let local = frame.density(density);
-                let (cells, commons, _) = p.integrate(&mut |e, _| {
-                    let v = p.edge_density(e, &local);
-                    [v, v]
-                });
-                (p.cell_mass, p.common_mass) = (cells, commons);
-            }
+        (self.cell_area, self.common_area, self.neutral_area) =
+            (area.cells, area.commons, area.neutral);
+    }
+
+    /// ∫φ over each cell and common region: the areas scaled for a constant density, else
+    /// boundary integrals of its x-antiderivative (in user coordinates).
+    fn measure_masses(&mut self, density: &dyn Density) {
+        if let Some(c) = density.constant() {
+            self.cell_mass = self.cell_area.iter().map(|a| c * a).collect();
+            self.common_mass = self.common_area.iter().map(|a| c * a).collect();
+            return;
         }
-        p.counters = kernel.counters().since(&before);
-        #[cfg(debug_assertions)]
-        {
-            // A fresh kernel, so the checks are not counted as the build's work.
-            let k = Kernel::new();
-            if let Err(e) = p.check(&k) {
-                panic!("partition invariant violated: {e}");
-            }
-        }
-        p
+        let local = self.frame.density(density);
+        let mass = self.integrate(&mut |e, _| {
+            let v = self.edge_density(e, &local);
+            [v, v]
+        });
+        (self.cell_mass, self.common_mass) = (mass.cells, mass.commons);
     }
 
     /// The point the area of `label` is taken about: the centre of the ellipse of its agent (of
@@ -380,13 +484,12 @@ impl Partition {
     /// Sums a boundary integral over each label: `f(e, [left, right])` gives sub-arc `e`'s
     /// integral for its left and its right label; the first is added to the left label, the
     /// second subtracted from the right one.
-    fn integrate(
-        &self,
-        f: &mut dyn FnMut(usize, [Label; 2]) -> [f64; 2],
-    ) -> (Vec<f64>, Vec<f64>, f64) {
-        let mut cells = vec![0.0; self.quality.len()];
-        let mut commons = vec![0.0; self.common.len()];
-        let mut neutral = 0.0;
+    fn integrate(&self, f: &mut dyn FnMut(usize, [Label; 2]) -> [f64; 2]) -> ByLabel {
+        let mut sum = ByLabel {
+            cells: vec![0.0; self.quality.len()],
+            commons: vec![0.0; self.common.len()],
+            neutral: 0.0,
+        };
         for (e, &[l, r]) in self.sides.iter().enumerate() {
             if l == r {
                 continue;
@@ -394,14 +497,14 @@ impl Partition {
             let v = f(e, [l, r]);
             for (label, v) in [(l, v[0]), (r, -v[1])] {
                 match label {
-                    Label::Cell(i) => cells[i] += v,
-                    Label::Common(k) => commons[k] += v,
-                    Label::Neutral => neutral += v,
+                    Label::Cell(i) => sum.cells[i] += v,
+                    Label::Common(k) => sum.commons[k] += v,
+                    Label::Neutral => sum.neutral += v,
                     Label::Outside => {}
                 }
             }
         }
-        (cells, commons, neutral)
+        sum
     }
 
     /// The coverage–quality objective H = Σ f_i ∫_{W_i} φ + Σ f^l ∫_{W_c^l} φ (eq. 17).

@@ -16,7 +16,7 @@ use crate::coverage::{Label, Partition};
 /// use ptzcov::coverage::Partition;
 /// use ptzcov::kernel::Kernel;
 /// use ptzcov::sim::events::Signature;
-/// let mut s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_I.json")).unwrap().swarm;
+/// let mut s = ptzcov::io::load_scenario(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_I.json")).unwrap().swarm;
 /// let of = |s: &ptzcov::coverage::Swarm| Signature::of(&Partition::new(s, &Kernel::new()));
 /// let before = of(&s);
 /// // A small move changes no contact and no label; moving agent 1 onto agent 0 does.

@@ -244,7 +244,7 @@ pub struct Proposal<'a> {
 ///
 /// ```
 /// use ptzcov::sim::{simulate_with, Mode, Proposal, Settings};
-/// let s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_I.json")).unwrap();
+/// let s = ptzcov::io::load_scenario(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_I.json")).unwrap();
 /// let settings = Settings { t_final: 0.5, ..Settings::from_scenario(&s.simulation, Mode::Flow) };
 /// // Accept a step only if H grows by at least 10⁻¹² of its value.
 /// let mut strict = |p: &Proposal| p.h_after >= p.h_before * (1.0 + 1e-12);
@@ -277,7 +277,7 @@ impl Acceptance for NonDecreasing {
 ///
 /// ```
 /// use ptzcov::sim::{simulate, Mode, Settings};
-/// let s = ptzcov::io::load_scenario(std::path::Path::new("data/case_study_I.json")).unwrap();
+/// let s = ptzcov::io::load_scenario(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_I.json")).unwrap();
 /// let settings = Settings { t_final: 0.5, ..Settings::from_scenario(&s.simulation, Mode::Monotone) };
 /// let run = simulate(&s.swarm, &settings, &mut |_| {});
 /// assert!(run.steps.windows(2).all(|w| w[1].objective >= w[0].objective));
