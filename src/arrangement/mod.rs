@@ -75,8 +75,9 @@ impl ArrCurve {
     }
 }
 
-/// Where a sub-arc lies relative to Ω.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+/// Where a sub-arc lies relative to Ω (ordered inside, boundary, outside, so the structural
+/// signatures of a partition can sort sub-arcs by it).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Placement {
     /// In the interior of Ω.
     Inside,

@@ -101,7 +101,7 @@ pub struct Combinatorics {
     owners: Vec<Vec<usize>>,
     contacts: Vec<(usize, usize, u8)>,
     vertices: usize,
-    arcs: Vec<(usize, u8, Label, Label)>,
+    arcs: Vec<(usize, Placement, Label, Label)>,
     common: Vec<Vec<usize>>,
 }
 
@@ -116,18 +116,11 @@ impl Combinatorics {
             .map(|c| (c.a.min(c.b), c.a.max(c.b), c.multiplicity))
             .collect();
         contacts.sort_unstable();
-        let mut arcs: Vec<(usize, u8, Label, Label)> = arr
+        let mut arcs: Vec<(usize, Placement, Label, Label)> = arr
             .edges
             .iter()
             .zip(&p.sides)
-            .map(|(e, s)| {
-                let place = match e.placement {
-                    Placement::Inside => 0,
-                    Placement::Boundary => 1,
-                    Placement::Outside => 2,
-                };
-                (e.curve, place, s[0], s[1])
-            })
+            .map(|(e, s)| (e.curve, e.placement, s[0], s[1]))
             .collect();
         arcs.sort_unstable();
         Combinatorics {

@@ -28,7 +28,7 @@ use crate::coverage::{Label, Partition};
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Signature {
     contacts: Vec<(u32, u32, u8)>,
-    arcs: Vec<(u32, u8, [Label; 2])>,
+    arcs: Vec<(u32, Placement, [Label; 2])>,
 }
 
 impl Signature {
@@ -60,18 +60,11 @@ impl Signature {
                 .filter(|c| c.owners.len() > 1)
                 .map(|c| (c.owners[0] as u32, c.owners.len() as u32, 0)),
         );
-        let mut arcs: Vec<(u32, u8, [Label; 2])> = arr
+        let mut arcs: Vec<(u32, Placement, [Label; 2])> = arr
             .edges
             .iter()
             .zip(&p.sides)
-            .map(|(e, s)| {
-                let placement = match e.placement {
-                    Placement::Inside => 0,
-                    Placement::Boundary => 1,
-                    Placement::Outside => 2,
-                };
-                (key(e.curve), placement, *s)
-            })
+            .map(|(e, s)| (key(e.curve), e.placement, *s))
             .collect();
         arcs.sort_unstable();
         Signature { contacts, arcs }
