@@ -1,11 +1,16 @@
 //! Arrangement construction for n seeded random ellipses, each overlapping about three others
 //! (n = 300 is the size of the CGAL comparison, about 870 intersection points); and the cost
 //! outliers of `../shared/cases/kernel/` (tests/data/pairs/cases/: extreme axes, needles,
-//! subnormal offsets, tiny far-apart circles), whose counts tests/regressions/kernel.rs checks.
+//! subnormal offsets, tiny far-apart circles) and of the arrangement fuzz target
+//! (tests/data/pairs/fuzz/arrangements.rs), whose counts tests/regressions/kernel.rs checks.
 //! `cargo bench --bench arrangement`.
+
+#[path = "../tests/data/pairs/fuzz/arrangements.rs"]
+mod fuzz;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ptzcov::arrangement::Arrangement;
+use ptzcov::coverage::Region;
 use ptzcov::kernel::Kernel;
 use ptzcov::workload::random_ellipses;
 use std::hint::black_box;
@@ -48,6 +53,25 @@ fn arrangement(c: &mut Criterion) {
         g.bench_with_input(BenchmarkId::from_parameter(name), &input, |b, input| {
             b.iter(|| black_box(Arrangement::build(&Kernel::new(), input, None)))
         });
+    }
+    g.finish();
+    // The arrangement fuzz target's reports, without and with the square Ω.
+    let mut g = c.benchmark_group("arrangement_fuzz");
+    g.sample_size(10);
+    let square =
+        Region::new(vec![[-2.0, -2.0], [2.0, -2.0], [2.0, 2.0], [-2.0, 2.0]]).expect("a square");
+    let edges = square.edges();
+    for (name, es) in [
+        ("concentric_copies", fuzz::concentric_copies()),
+        ("centre_6.7e-322", fuzz::centre_6_7e_322()),
+    ] {
+        let input: Vec<_> = es.into_iter().zip(0..).collect();
+        for (omega, region) in [("", None), ("_square", Some(&edges[..]))] {
+            let id = BenchmarkId::from_parameter(format!("{name}{omega}"));
+            g.bench_with_input(id, &input, |b, input| {
+                b.iter(|| black_box(Arrangement::build(&Kernel::new(), input, region)))
+            });
+        }
     }
     g.finish();
 }

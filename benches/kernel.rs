@@ -5,7 +5,7 @@
 #[path = "../tests/data/pairs/fixtures.rs"]
 mod pairs;
 
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ptzcov::benchmark::random_pairs;
 use ptzcov::kernel::{ConicKernel, Ellipse, FloatKernel, Kernel, Predicate};
 use std::hint::black_box;
@@ -77,6 +77,20 @@ fn kernels(c: &mut Criterion) {
     bench_pairs::<FloatKernel>(c, "kernel/float/degenerate_pair", &degenerate);
     report_wrong(&Kernel::new());
     report_wrong(&FloatKernel::new());
+    // The pairs the kernel_pair fuzz target reported (matrix entries from 10⁻³²³ to 10³⁰⁵):
+    // each decision on its own, both orders.
+    let mut g = c.benchmark_group("kernel/fuzz_pair");
+    g.sample_size(10);
+    for f in pairs::fuzz() {
+        let k = Kernel::new();
+        g.bench_with_input(BenchmarkId::from_parameter(&f.name), &f, |b, f| {
+            b.iter(|| {
+                black_box(k.intersect_ellipses(black_box(&f.a), black_box(&f.b)));
+                black_box(k.intersect_ellipses(black_box(&f.b), black_box(&f.a)))
+            })
+        });
+    }
+    g.finish();
 }
 
 criterion_group!(benches, kernels);

@@ -1,6 +1,6 @@
 //! Regression tests: kernel. The ellipse lists are copies of `../shared/cases/kernel/` in
 //! tests/data/pairs/cases/ (the input of `ptzcov arrangement`); their cost is measured by
-//! benches/kernel.rs (`kernel/outlier/*`), never here.
+//! benches/arrangement.rs (`arrangement_outlier/*`), never here.
 
 use ptzcov::arrangement::Arrangement;
 use ptzcov::coverage::{Region, RegionError};
@@ -224,4 +224,132 @@ fn region_1e_308_square_is_not_collinear() {
     let small = Region::new(square(1e-150)).expect("valid");
     assert!((small.area() - 1e-300).abs() <= 1e-315);
     assert!(small.contains([0.5e-150, 0.5e-150]) && !small.contains([2e-150, 0.0]));
+}
+
+// Inputs the fuzz targets reported (../fuzz-artifacts: kernel_pair timeouts, an arrangement
+// timeout and crash), decoded with PTZCOV_FUZZ_PRINT=1: the pairs in tests/data/pairs/fuzz/,
+// the arrangements in tests/data/pairs/fuzz/arrangements.rs. Their cost is measured by
+// benches/kernel.rs (`kernel/fuzz_pair/*`) and benches/arrangement.rs (`arrangement_fuzz/*`).
+
+#[path = "../data/pairs/fixtures.rs"]
+mod pairs;
+
+#[path = "../data/pairs/fuzz/arrangements.rs"]
+mod arrangements;
+
+/// Vertices, edges and faces of the arrangement of `ellipses` (with the square [−2, 2]² as Ω
+/// when `square`), the same by the certified and the exact-only kernel; every sub-arc's end
+/// parameter is not less than its start.
+fn arrangement_counts(ellipses: &[Ellipse], square: bool) -> (usize, usize, usize) {
+    let input: Vec<_> = ellipses.iter().copied().zip(0..).collect();
+    let omega = Region::new(vec![[-2.0, -2.0], [2.0, -2.0], [2.0, 2.0], [-2.0, 2.0]]).unwrap();
+    let edges = omega.edges();
+    let region = square.then_some(&edges[..]);
+    let size = |k: &Kernel| {
+        let a = Arrangement::build(k, &input, region);
+        a.check(k).expect("the arrangement's invariants");
+        for e in &a.edges {
+            assert!(e.end >= e.start, "sub-arc reversed: {e:?}");
+        }
+        (a.vertices.len(), a.edges.len(), a.face_count())
+    };
+    let certified = size(&Kernel::new());
+    assert_eq!(certified, size(&Kernel::exact_only()));
+    certified
+}
+
+/// The pair `tests/data/pairs/fuzz/<name>.txt` gets its recorded relation and multiplicities
+/// from both kernels in both orders, and its arrangement has one vertex per common point.
+fn fuzz_pair_is_decided(name: &str) {
+    let f = pairs::named(&format!("fuzz/{name}"));
+    for k in [Kernel::new(), Kernel::exact_only()] {
+        for (a, b) in [(&f.a, &f.b), (&f.b, &f.a)] {
+            let x = k.intersect_ellipses(a, b);
+            // Every recorded relation is a crossing: the same in either order.
+            assert_eq!(format!("{:?}", x.relation), f.relation, "{name}");
+            let m: Vec<u8> = x.points.iter().map(|p| p.multiplicity).collect();
+            assert_eq!(m, f.multiplicities, "{name}");
+        }
+    }
+    let n = f.multiplicities.len();
+    assert_eq!(arrangement_counts(&[f.a, f.b], false), (n, 2 * n, n + 2));
+}
+
+#[test]
+fn fuzz_axis_6e279_beside_a_unit_ellipse_crosses_four_times() {
+    fuzz_pair_is_decided("axis_6e279_beside_a_unit_ellipse");
+}
+
+#[test]
+fn fuzz_needle_1e217_long_with_a_2e_289_entry_crosses_four_times() {
+    fuzz_pair_is_decided("needle_1e217_long_2e_289_entry");
+}
+
+#[test]
+fn fuzz_subnormal_entries_width_5e_309_cross_twice() {
+    fuzz_pair_is_decided("subnormal_entries_width_5e_309");
+}
+
+#[test]
+fn fuzz_width_5e_304_with_a_subnormal_entry_crosses_four_times() {
+    fuzz_pair_is_decided("width_5e_304_subnormal_entry");
+}
+
+#[test]
+fn fuzz_axis_5e303_and_centre_7e_304_cross_twice() {
+    fuzz_pair_is_decided("axis_5e303_and_centre_7e_304");
+}
+
+#[test]
+fn fuzz_unit_ellipse_with_a_2e_289_entry_crosses_four_times() {
+    fuzz_pair_is_decided("unit_ellipse_with_a_2e_289_entry");
+}
+
+#[test]
+fn fuzz_axis_2e260_across_an_ellipse_crosses_four_times() {
+    fuzz_pair_is_decided("axis_2e260_across_an_ellipse");
+}
+
+#[test]
+fn fuzz_axis_2e305_with_a_subnormal_entry_crosses_twice() {
+    fuzz_pair_is_decided("axis_2e305_with_a_subnormal_entry");
+}
+
+#[test]
+fn fuzz_axis_6e170_with_a_7e_304_entry_crosses_four_times() {
+    fuzz_pair_is_decided("axis_6e170_with_a_7e_304_entry");
+}
+
+#[test]
+fn fuzz_moderate_pair_is_filtered_and_crosses_four_times() {
+    fuzz_pair_is_decided("moderate_entries_filtered");
+    let f = pairs::named("fuzz/moderate_entries_filtered");
+    assert!(Kernel::new().intersect_ellipses(&f.a, &f.b).filtered);
+}
+
+#[test]
+fn fuzz_six_concentric_copies_of_two_ellipses_merge_into_two_curves() {
+    // The arrangement timeout: two copies of one ellipse and four of another about one centre
+    // (1.6 s under the fuzzer then). Identical curves merge: two ellipses crossing four times,
+    // in two clusters closer than f64 resolves (sub-arcs with start = end = π in f64).
+    let es = arrangements::concentric_copies();
+    let input: Vec<_> = es.iter().copied().zip(0..).collect();
+    assert_eq!(
+        Arrangement::build(&Kernel::new(), &input, None)
+            .curves
+            .len(),
+        2
+    );
+    assert_eq!(arrangement_counts(&es, false), (4, 8, 6));
+    assert_eq!(arrangement_counts(&es, true), (10, 16, 8));
+}
+
+#[test]
+fn fuzz_centre_6_7e_322_keeps_sub_arc_parameters_in_order() {
+    // The arrangement crash: copies of a radius-4 circle at x = 6.7·10⁻³²² and at x = −4, with
+    // the square as Ω. The fuzz check then required end > start; two vertices closer than f64
+    // resolves gave equal (rounded) angles. The order is exact; end ≥ start is the contract.
+    let es = arrangements::centre_6_7e_322();
+    assert_eq!(arrangement_counts(&es, false), (2, 4, 4));
+    assert_eq!(arrangement_counts(&es, true), (10, 16, 8));
 }

@@ -32,16 +32,28 @@ pub fn dir() -> PathBuf {
 
 /// Every fixture, by name.
 pub fn all() -> Vec<PairFixture> {
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir())
-        .expect("tests/data/pairs")
+    txt_files(&dir()).iter().map(|p| read(p)).collect()
+}
+
+/// The pairs the kernel_pair fuzz target reported (tests/data/pairs/fuzz/*.txt), by name.
+pub fn fuzz() -> Vec<PairFixture> {
+    txt_files(&dir().join("fuzz"))
+        .iter()
+        .map(|p| read(p))
+        .collect()
+}
+
+fn txt_files(dir: &Path) -> Vec<PathBuf> {
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(dir)
+        .expect("a fixture folder")
         .map(|e| e.expect("directory entry").path())
         .filter(|p| p.extension().is_some_and(|x| x == "txt"))
         .collect();
     paths.sort();
-    paths.iter().map(|p| read(p)).collect()
+    paths
 }
 
-/// The fixture `name`.
+/// The fixture `name` (`fuzz/…` for a fuzz pair).
 pub fn named(name: &str) -> PairFixture {
     read(&dir().join(format!("{name}.txt")))
 }
