@@ -321,6 +321,11 @@ fn fuzz_axis_6e170_with_a_7e_304_entry_crosses_four_times() {
 }
 
 #[test]
+fn fuzz_needle_of_width_4e_305_crosses_four_times() {
+    fuzz_pair_is_decided("width_4e_305_across_an_ellipse");
+}
+
+#[test]
 fn fuzz_moderate_pair_is_filtered_and_crosses_four_times() {
     fuzz_pair_is_decided("moderate_entries_filtered");
     let f = pairs::named("fuzz/moderate_entries_filtered");
