@@ -11,7 +11,7 @@ use super::partition::Partition;
 use super::quadrature::{self, ArcPath, Factor, Path};
 use super::swarm::Swarm;
 use crate::arrangement::Placement;
-use crate::kernel::{Curve, Ellipse, Kernel, Side};
+use crate::kernel::{ConicKernel, Curve, Ellipse, Kernel, Side};
 
 /// ∂H/∂X_i for one agent, in the order `[x, y, z, θ, h, δ]`.
 #[derive(Debug, Clone, Copy, PartialEq)]

@@ -5,7 +5,7 @@
 use super::constraints::{Active, Constraints, Limit, saturate};
 use super::events::Signature;
 use crate::coverage::{AgentState, Partition, Swarm, gradient};
-use crate::kernel::{Counters, Kernel};
+use crate::kernel::{ConicKernel, Counters, Kernel};
 
 /// One evaluation of the field at a state.
 #[derive(Debug, Clone)]

@@ -5,7 +5,7 @@
 use super::constraints::{advance_agent, effective_velocity};
 use super::{Acceptance, Mode, Proposal, Run, Settings, Stats, Step, Stop};
 use crate::coverage::{AgentState, Partition, Swarm, gradient};
-use crate::kernel::Kernel;
+use crate::kernel::{ConicKernel, Kernel};
 
 /// Every agent's state after moving with velocity `u` for `alpha`, saturated.
 fn advance(swarm: &Swarm, u: &[[f64; 6]], alpha: f64) -> Swarm {

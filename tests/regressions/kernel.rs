@@ -4,7 +4,7 @@
 
 use ptzcov::arrangement::Arrangement;
 use ptzcov::coverage::{Region, RegionError};
-use ptzcov::kernel::{Curve, CurveError, Ellipse, EllipseRelation, Kernel, orient2d};
+use ptzcov::kernel::{ConicKernel, Curve, CurveError, Ellipse, EllipseRelation, Kernel, orient2d};
 use std::cmp::Ordering;
 use std::path::{Path, PathBuf};
 
@@ -24,7 +24,7 @@ fn counts(name: &str) -> (usize, usize, usize) {
     let input: Vec<_> = ellipses(name).into_iter().zip(0..).collect();
     let size = |k: &Kernel| {
         let a = Arrangement::build(k, &input, None);
-        (a.vertices.len(), a.edges.len(), a.face_count())
+        (a.vertices().len(), a.edges().len(), a.face_count())
     };
     let certified = size(&Kernel::new());
     assert_eq!(certified, size(&Kernel::exact_only()), "{name}");
@@ -248,10 +248,10 @@ fn arrangement_counts(ellipses: &[Ellipse], square: bool) -> (usize, usize, usiz
     let size = |k: &Kernel| {
         let a = Arrangement::build(k, &input, region);
         a.check(k).expect("the arrangement's invariants");
-        for e in &a.edges {
-            assert!(e.end >= e.start, "sub-arc reversed: {e:?}");
+        for e in a.edges() {
+            assert!(e.end() >= e.start(), "sub-arc reversed: {e:?}");
         }
-        (a.vertices.len(), a.edges.len(), a.face_count())
+        (a.vertices().len(), a.edges().len(), a.face_count())
     };
     let certified = size(&Kernel::new());
     assert_eq!(certified, size(&Kernel::exact_only()));
@@ -341,7 +341,7 @@ fn fuzz_six_concentric_copies_of_two_ellipses_merge_into_two_curves() {
     let input: Vec<_> = es.iter().copied().zip(0..).collect();
     assert_eq!(
         Arrangement::build(&Kernel::new(), &input, None)
-            .curves
+            .curves()
             .len(),
         2
     );
