@@ -47,7 +47,7 @@ pub(crate) struct PairSource {
 /// A point on a curve, by its parameter: a certified key enclosure and a lazily computed exact
 /// value. Parameters of the same curve are ordered exactly by [`Kernel::compare`].
 ///
-/// [`Kernel::compare`]: super::Kernel::compare
+/// [`Kernel::compare`]: super::ConicKernel::compare
 #[derive(Debug, Clone)]
 pub struct Param {
     lo: f64,
@@ -250,21 +250,6 @@ impl Param {
         } else {
             self.key
         }
-    }
-
-    /// (cos φ, sin φ) of an ellipse parameter, from its key without trigonometry: with w = t in
-    /// the chart |κ| ≤ 1 and w = 1/t beyond, (±(1 − w²), 2w)/(1 + w²).
-    pub fn cos_sin(&self) -> [f64; 2] {
-        let k = self.key;
-        let (w, sign) = if k > 1.0 {
-            (2.0 - k, -1.0)
-        } else if k < -1.0 {
-            (-2.0 - k, -1.0)
-        } else {
-            (k, 1.0)
-        };
-        let d = 1.0 + w * w;
-        [sign * (1.0 - w * w) / d, 2.0 * w / d]
     }
 
     /// Whether the parameter lies on an ellipse (rather than a segment).
