@@ -50,14 +50,14 @@ fn check(s: &Swarm) -> (Enclosures, f64) {
     holds(hb, p.objective(), "H");
     for (i, (b, x)) in e.cell_area.iter().zip(&a.cells).enumerate() {
         inside(*b, x, &format!("|W_{i}|"));
-        holds(*b, p.cell_area[i], &format!("|W_{i}|"));
+        holds(*b, p.cell_area()[i], &format!("|W_{i}|"));
     }
     for (k, (b, x)) in e.common_area.iter().zip(&a.commons).enumerate() {
         inside(*b, x, &format!("common {k}"));
-        holds(*b, p.common_area[k], &format!("common {k}"));
+        holds(*b, p.common_area()[k], &format!("common {k}"));
     }
     inside(e.neutral_area, &a.neutral, "|O|");
-    holds(e.neutral_area, p.neutral_area, "|O|");
+    holds(e.neutral_area, p.neutral_area(), "|O|");
     let rel = (hb[1] - hb[0]) / hb[1].abs().max(f64::MIN_POSITIVE);
     (e, rel)
 }
@@ -91,11 +91,11 @@ fn check_ellipses(name: &str, ellipses: &[Option<Ellipse>], q: &[f64]) -> Partit
     holds(hb, p.objective(), &format!("{name}: H"));
     for (i, b) in e.cell_area.iter().enumerate() {
         inside(*b, &a.cells[i], &format!("{name}: |W_{i}|"));
-        holds(*b, p.cell_area[i], &format!("{name}: |W_{i}|"));
+        holds(*b, p.cell_area()[i], &format!("{name}: |W_{i}|"));
     }
     for (k, b) in e.common_area.iter().enumerate() {
         inside(*b, &a.commons[k], &format!("{name}: common {k}"));
-        holds(*b, p.common_area[k], &format!("{name}: common {k}"));
+        holds(*b, p.common_area()[k], &format!("{name}: common {k}"));
     }
     inside(e.neutral_area, &a.neutral, &format!("{name}: |O|"));
     // |Ω| = 48 exactly: the regions' enclosures must add up to an interval containing it.
@@ -149,11 +149,11 @@ fn enclosures_contain_the_reference_on_degenerate_configurations() {
         ],
         &[0.4, 0.9, 0.1],
     );
-    assert_eq!(p.cell_area[2], 0.0);
+    assert_eq!(p.cell_area()[2], 0.0);
     // Twins: one footprint, two agents, tied (a common region), and a third crossing them.
     let t = tilted([1.0, 0.5], 1.5, 0.7, 0.3);
     let p = check_ellipses("twins", &[t, t, circle([1.5, 1.0], 0.9)], &[0.6, 0.6, 0.5]);
-    assert_eq!(p.common.len(), 1);
+    assert_eq!(p.common().len(), 1);
     // Ties between distinct footprints, one crossing ∂Ω.
     let p = check_ellipses(
         "ties",
@@ -164,7 +164,7 @@ fn enclosures_contain_the_reference_on_degenerate_configurations() {
         ],
         &[0.55, 0.55, 0.2],
     );
-    assert!(!p.common.is_empty());
+    assert!(!p.common().is_empty());
     // A split cell: a long thin ellipse cut in two by a better circle across its middle.
     check_ellipses(
         "split",
@@ -258,7 +258,7 @@ fn difference_quotients_shrink_onto_the_gradient_enclosure() {
                     let eps = x[k] - s.agents[i].state.to_array()[k]; // the step taken exactly
                     t.agents[i].state = ptzcov::coverage::AgentState::from_array(x);
                     let p1 = Partition::new(&t, &Kernel::new());
-                    if p1.arrangement.vertices.len() != p0.arrangement.vertices.len() {
+                    if p1.arrangement().vertices().len() != p0.arrangement().vertices().len() {
                         break;
                     }
                     let e1 = enclose(&p1, &t);

@@ -148,7 +148,8 @@ impl Arith for Ball {
     }
     fn div(&self, o: &Self) -> Self {
         let den = down(o.v.abs() - o.r);
-        if !(den > 0.0) {
+        // NaN counts as not positive.
+        if den.is_nan() || den <= 0.0 {
             return ENTIRE;
         }
         // X/Y − a/b = ((X − a)b − a(Y − b))/(Yb), |Y| ≥ |b| − r_b: at most

@@ -235,7 +235,7 @@ mod tests {
         let lo = round(x.clone(), 64, false);
         let hi = round(x.clone(), 64, true);
         assert!(lo < x && x < hi);
-        assert!(Rational::from(&hi - &lo) < Rational::from((1, 1u64 << 62)));
+        assert!(Rational::from(&hi - &lo) < (1, 1u64 << 62));
         let big = Rational::from((Integer::from(7) << 400u32, 3));
         let (l, h) = (round(big.clone(), 30, false), round(big.clone(), 30, true));
         assert!(l < big && big < h);

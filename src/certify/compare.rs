@@ -166,13 +166,9 @@ pub fn certify_ascent(u: &[[f64; 6]], g: &[Option<GradientBounds>]) -> Ascent {
         if moving > 1 && gi.right != gi.left {
             return Ascent::Undecided;
         }
-        for k in 0..6 {
-            let side = if ui[k] >= 0.0 {
-                gi.right[k]
-            } else {
-                gi.left[k]
-            };
-            dot = dot.add(&Iv::exact(ui[k]).mul(&Iv::between(side[0], side[1])));
+        for (k, &uk) in ui.iter().enumerate() {
+            let side = if uk >= 0.0 { gi.right[k] } else { gi.left[k] };
+            dot = dot.add(&Iv::exact(uk).mul(&Iv::between(side[0], side[1])));
         }
     }
     if dot.positive() {

@@ -312,7 +312,7 @@ mod tests {
         ];
         // Random significands over a wide range of exponents, both signs.
         vals.extend((0..60).map(|k| {
-            let e = (k as i32 % 30 - 15) * 20;
+            let e = (k % 30 - 15) * 20;
             (rng.range(-1.0, 1.0)) * 2f64.powi(e)
         }));
         for &a in &vals {

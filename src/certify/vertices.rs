@@ -208,7 +208,7 @@ fn bisect(mut a: f64, mut b: f64, sa: bool, sign: impl Fn(f64) -> Option<bool>) 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::kernel::Kernel;
+    use crate::kernel::{ConicKernel, Kernel};
 
     #[test]
     fn crossing_circles_are_tightened_by_a_sign_change() {
