@@ -1,5 +1,5 @@
 //! Enclosures of ∂H/∂X_i (right and left derivatives) for a constant density: the closed-form
-//! flux of [`crate::coverage::gradient`] on every sub-arc, evaluated in interval arithmetic on
+//! flux of [`crate::coverage::gradient()`] on every sub-arc, evaluated in interval arithmetic on
 //! the enclosed end points, with the boundary Jacobians of eqs. (23)–(27) enclosed at the given
 //! state (rigorous tan, sin, cos) and the qualities' derivatives enclosed
 //! (proofs/enclosures.md §6).

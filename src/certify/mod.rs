@@ -150,7 +150,7 @@ pub fn reference<A: FromRationals>(
     reference_with(p, &qualities::<A>(swarm), swarm.density.constant(), bits)
 }
 
-/// [`reference`] with given quality enclosures `q` and density `rho` (`None`: not constant).
+/// [`reference()`] with given quality enclosures `q` and density `rho` (`None`: not constant).
 pub fn reference_with<A: FromRationals>(
     p: &Partition,
     q: &[A],
