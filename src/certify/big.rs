@@ -5,6 +5,7 @@
 
 use super::elementary;
 use super::interval::Arith;
+use crate::kernel::{rational_to_f64_down as to_f64_down, rational_to_f64_up as to_f64_up};
 use rug::ops::DivRounding;
 use rug::{Integer, Rational};
 use std::cmp::Ordering;
@@ -42,24 +43,6 @@ pub(crate) fn round(x: Rational, bits: u32, up: bool) -> Rational {
         q >> shift as u32
     } else {
         q << (-shift) as u32
-    }
-}
-
-fn to_f64_down(x: &Rational) -> f64 {
-    let f = x.to_f64();
-    if Rational::from_f64(f).is_some_and(|r| r > *x) {
-        f.next_down()
-    } else {
-        f
-    }
-}
-
-fn to_f64_up(x: &Rational) -> f64 {
-    let f = x.to_f64();
-    if Rational::from_f64(f).is_some_and(|r| r < *x) {
-        f.next_up()
-    } else {
-        f
     }
 }
 

@@ -54,6 +54,7 @@ pub use intersect::{
 pub use orient::orient2d;
 pub use orientation::{Heading, HorizontalTangents};
 pub use param::{Param, angle_to_key, key_to_angle};
+pub(crate) use param::{rational_to_f64_down, rational_to_f64_up};
 pub use refine::RefinedParam;
 pub use traits::ConicKernel;
 

@@ -104,7 +104,8 @@ pub fn angle_to_key(phi: f64) -> f64 {
     }
 }
 
-fn rational_to_f64_down(x: &Rational) -> f64 {
+/// The largest `f64` not above `x`.
+pub(crate) fn rational_to_f64_down(x: &Rational) -> f64 {
     let f = x.to_f64();
     if Rational::from_f64(f).is_some_and(|r| r > *x) {
         f.next_down()
@@ -113,7 +114,8 @@ fn rational_to_f64_down(x: &Rational) -> f64 {
     }
 }
 
-fn rational_to_f64_up(x: &Rational) -> f64 {
+/// The smallest `f64` not below `x`.
+pub(crate) fn rational_to_f64_up(x: &Rational) -> f64 {
     let f = x.to_f64();
     if Rational::from_f64(f).is_some_and(|r| r < *x) {
         f.next_up()

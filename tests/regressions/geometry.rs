@@ -291,17 +291,7 @@ fn near_identical_footprints_close_their_loops() {
         },
         limits: limits(0.07829768710850231),
     };
-    let omega = ptzcov::coverage::Region::new(vec![
-        [0.0, 0.0],
-        [2.125, 0.0],
-        [2.9325, 1.5],
-        [2.975, 1.6],
-        [2.9325, 1.7],
-        [2.295, 2.1],
-        [0.85, 2.3],
-        [0.17, 1.2],
-    ])
-    .expect("the paper's region");
+    let omega = crate::common::paper_region();
     let mut swarm = Swarm::new(omega, vec![twin, twin, third], CameraMode::Ptz);
     let k = Kernel::new();
     let p0 = Partition::new(&swarm, &k);
