@@ -1,7 +1,8 @@
 //! The model's local frame: the partition is computed relative to Ω's first vertex, so that a
 //! scenario and its translate by any offset that leaves the inputs exact see the same numbers,
-//! footprint centres included (proofs/partition.md, "A local frame"). Densities keep seeing the
-//! user's coordinates, and every coordinate reported to a user is mapped back.
+//! footprint centres included (proofs/partition.md, "A local frame"). A density is the user's
+//! function of user points, evaluated in local coordinates through its own translate where it has
+//! one; every coordinate reported to a user is mapped back.
 
 use super::density::{Density, GaussianBump};
 use super::region::Region;
