@@ -3,18 +3,21 @@
 //!
 //! Input: the ellipses with their owners, and Ω's edges. Output: the arrangement's curves (one
 //! per class of identical ellipses, in order of its first member, then one per edge of Ω), the
-//! curve of each input ellipse, and the kernel's answer for every pair of distinct curves whose
-//! bounding boxes meet. Invariant: no two curves are the same ellipse, and every common point of
-//! two curves is in exactly one [`Meeting`].
+//! curve of each input ellipse, the kernel's answer for every pair of distinct curves whose
+//! bounding boxes meet, and Ω's corners (the common points of consecutive edges). Invariant: no
+//! two curves are the same ellipse, and every common point of two curves is in exactly one
+//! [`Meeting`].
 
 use super::ArrCurve;
 use super::candidates::{overlap, overlapping_pairs};
 use super::dsu::Dsu;
-use crate::kernel::{ConicKernel, Curve, Ellipse, EllipseRelation, IntersectionPoint, Segment};
+use crate::kernel::{
+    ConicKernel, Curve, Ellipse, EllipseRelation, IntersectionPoint, Param, Segment,
+};
 use smallvec::SmallVec;
 
-/// What two curves `a < b` of the arrangement have in common, as the kernel answered: the points
-/// in increasing order along `a`.
+/// What two curves `a` and `b` of the arrangement have in common, as the kernel answered: the
+/// points in increasing order along `a` (`a < b`, except at Ω's corners).
 pub(super) struct Meeting {
     pub a: usize,
     pub b: usize,
@@ -29,7 +32,8 @@ pub(super) struct CurveSet {
     pub curve_of_input: Vec<usize>,
     /// How many of `curves` are ellipses.
     pub ellipses: usize,
-    /// Meetings of two ellipses (in pair order), then of an ellipse and an edge of Ω.
+    /// Meetings of two ellipses (in pair order), then of an ellipse and an edge of Ω, then of
+    /// two consecutive edges of Ω at its corners.
     pub meetings: Vec<Meeting>,
 }
 
@@ -54,7 +58,8 @@ impl CurveSet {
         }
         let mut set = CurveSet::merged(ellipses, &mut identical, region);
         let hits = set.segment_hits(kernel, region);
-        set.meetings.reserve_exact(pairs.len() + hits.len());
+        set.meetings
+            .reserve_exact(pairs.len() + hits.len() + region.len());
         for (i, j, points) in pairs {
             // A pair with a merged duplicate repeats its representative's pair.
             if identical.find(i) == i && identical.find(j) == j {
@@ -63,7 +68,27 @@ impl CurveSet {
             }
         }
         set.meetings.extend(hits);
+        set.add_corners(region);
         set
+    }
+
+    /// Ω's vertices: vertex k is s = 0 on edge k and s = 1 on edge k − 1.
+    fn add_corners(&mut self, region: &[Segment]) {
+        let m = region.len();
+        for (k, edge) in region.iter().enumerate() {
+            let corner = IntersectionPoint {
+                on_first: Param::segment_point(0.0),
+                on_second: Param::segment_point(1.0),
+                point: edge.start(),
+                point_error: 0.0,
+                multiplicity: 1,
+            };
+            self.meetings.push(Meeting {
+                a: self.ellipses + k,
+                b: self.ellipses + (k + m - 1) % m,
+                points: vec![corner],
+            });
+        }
     }
 
     /// The curves: one per class of `identical` ellipses (all owners kept), then Ω's edges.

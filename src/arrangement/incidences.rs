@@ -2,20 +2,23 @@
 //!
 //! Input: phase 1's meetings and Ω's edges. Output: every common point, kept where the kernel
 //! returned it (no point is moved or copied), seen from each of its two curves as an
-//! [`Incidence`]; Ω's corners added as points of two consecutive edges; and each curve's
-//! neighbours (the curves it was paired with). Invariant: each point has exactly two incidences,
-//! one on each of its curves, and a global number (its [`ParamRef`]s are twice that number,
-//! plus 1 on its second curve).
+//! [`Incidence`], grouped by curve ([`ByCurve`]); Ω's corners added as points of two consecutive
+//! edges; and each curve's neighbours (the curves it was paired with). Invariant: each point has
+//! exactly two incidences, one on each of its curves, and a global number (its [`ParamRef`]s are
+//! twice that number, plus 1 on its second curve).
+//!
+//! The groups are filled in place from counts known before the first incidence is written: one
+//! buffer of the final size, no growth and no second copy to sort by curve.
 
 use super::curves::Meeting;
 use super::{NO_PARAM, ParamRef};
-use crate::kernel::{IntersectionPoint, Param, Segment};
+use crate::kernel::{IntersectionPoint, Param};
 
 /// A point of one curve met by another curve: the kernel's point, seen from its first or second
 /// curve.
-#[derive(Clone, Copy)]
+#[derive(Clone, Copy, Default)]
 pub(super) struct Incidence {
-    pub curve: u32,
+    /// The other curve (the incidence's own curve is its group's, [`ByCurve`]).
     pub other: u32,
     /// Which of the kernel's answers, and which point of it.
     list: u32,
@@ -23,64 +26,37 @@ pub(super) struct Incidence {
     first: bool,
 }
 
-/// The output of phase 2: the kernel's answers and their incidences.
+/// The output of phase 2: the kernel's answers.
 #[derive(Default)]
 pub(super) struct Incidences {
     lists: Vec<Vec<IntersectionPoint>>,
     /// Global number of each list's first point.
     offsets: Vec<u32>,
     total: u32,
+}
+
+/// The incidences grouped by curve, each group in the order the kernel's answers were collected
+/// (phase 3 sorts each group in place).
+pub(super) struct ByCurve {
     pub incs: Vec<Incidence>,
+    /// Curve `c`'s group is `incs[start[c]..start[c + 1]]`.
+    pub start: Vec<usize>,
 }
 
 impl Incidences {
-    /// Runs phase 2 (see the module documentation); Ω's edge k is curve `first_edge + k`.
-    pub fn collect(
-        meetings: Vec<Meeting>,
-        first_edge: usize,
-        region: &[Segment],
-    ) -> (Incidences, Neighbors) {
-        let total = meetings.iter().map(|m| m.points.len()).sum::<usize>() + region.len();
+    /// Runs phase 2 (see the module documentation) on the meetings of `n_curves` curves.
+    pub fn collect(meetings: Vec<Meeting>, n_curves: usize) -> (Incidences, ByCurve, Neighbors) {
+        let by_curve = ByCurve::fill(n_curves, &meetings);
+        let neighbors = Neighbors::new(n_curves, &meetings);
         let mut col = Incidences::default();
-        col.lists.reserve_exact(meetings.len() + region.len());
-        col.incs.reserve_exact(2 * total);
-        let mut paired = Vec::with_capacity(meetings.len());
-        for m in meetings {
-            paired.push((m.a, m.b));
-            col.add(m.a, m.b, m.points);
+        col.lists.reserve_exact(meetings.len());
+        col.offsets.reserve_exact(meetings.len());
+        for meeting in meetings {
+            col.offsets.push(col.total);
+            col.total += meeting.points.len() as u32;
+            col.lists.push(meeting.points);
         }
-        // Ω's vertices: vertex k is s = 0 on edge k and s = 1 on edge k − 1.
-        let m = region.len();
-        for (k, edge) in region.iter().enumerate() {
-            let corner = IntersectionPoint {
-                on_first: Param::segment_point(0.0),
-                on_second: Param::segment_point(1.0),
-                point: edge.start(),
-                point_error: 0.0,
-                multiplicity: 1,
-            };
-            col.add(first_edge + k, first_edge + (k + m - 1) % m, vec![corner]);
-        }
-        (col, Neighbors::new(first_edge + m, paired))
-    }
-
-    fn add(&mut self, a: usize, b: usize, points: Vec<IntersectionPoint>) {
-        let list = self.lists.len() as u32;
-        let (a, b) = (a as u32, b as u32);
-        for index in 0..points.len() as u32 {
-            for (curve, other, first) in [(a, b, true), (b, a, false)] {
-                self.incs.push(Incidence {
-                    curve,
-                    other,
-                    list,
-                    index,
-                    first,
-                });
-            }
-        }
-        self.offsets.push(self.total);
-        self.total += points.len() as u32;
-        self.lists.push(points);
+        (col, by_curve, neighbors)
     }
 
     /// The number of points.
@@ -157,24 +133,9 @@ pub(super) struct Neighbors {
 }
 
 impl Neighbors {
-    fn new(n: usize, pairs: Vec<(usize, usize)>) -> Self {
-        // Counting sort by curve: each pair is listed under both its curves.
-        let mut start = vec![0; n + 1];
-        for &(a, b) in &pairs {
-            start[a + 1] += 1;
-            start[b + 1] += 1;
-        }
-        for c in 0..n {
-            start[c + 1] += start[c];
-        }
-        let mut fill = start.clone();
-        let mut list = vec![0; 2 * pairs.len()];
-        for &(a, b) in &pairs {
-            list[fill[a]] = b;
-            fill[a] += 1;
-            list[fill[b]] = a;
-            fill[b] += 1;
-        }
+    /// Each meeting's two curves listed under each other.
+    fn new(n: usize, meetings: &[Meeting]) -> Self {
+        let (start, list) = group_by_curve(n, meetings, |_, m| [(m.a, m.b), (m.b, m.a)]);
         Neighbors { start, list }
     }
 
@@ -182,4 +143,54 @@ impl Neighbors {
     pub fn of(&self, c: usize) -> &[usize] {
         &self.list[self.start[c]..self.start[c + 1]]
     }
+}
+
+impl ByCurve {
+    /// Every point of `meetings` seen from its first curve, then from its second.
+    fn fill(n: usize, meetings: &[Meeting]) -> Self {
+        let (start, incs) = group_by_curve(n, meetings, |list, m| {
+            (0..m.points.len() as u32).flat_map(move |index| {
+                [(m.a, m.b, true), (m.b, m.a, false)].map(|(curve, other, first)| {
+                    let inc = Incidence {
+                        other: other as u32,
+                        list,
+                        index,
+                        first,
+                    };
+                    (curve, inc)
+                })
+            })
+        });
+        ByCurve { incs, start }
+    }
+}
+
+/// The entries of every meeting (`entries(i, meeting i)` lists `(curve, value)` pairs) grouped
+/// by curve by a counting sort: the group starts (`n + 1`, the last is the total) and the values,
+/// in meeting order within each group. The values are written into one buffer of the final
+/// size.
+fn group_by_curve<'m, T, I>(
+    n: usize,
+    meetings: &'m [Meeting],
+    entries: impl Fn(u32, &'m Meeting) -> I,
+) -> (Vec<usize>, Vec<T>)
+where
+    T: Copy + Default,
+    I: IntoIterator<Item = (usize, T)>,
+{
+    let all = || (0u32..).zip(meetings).flat_map(|(i, m)| entries(i, m));
+    let mut start = vec![0usize; n + 1];
+    for (c, _) in all() {
+        start[c + 1] += 1;
+    }
+    for c in 0..n {
+        start[c + 1] += start[c];
+    }
+    let mut fill = start[..n].to_vec();
+    let mut values = vec![T::default(); start[n]];
+    for (c, v) in all() {
+        values[fill[c]] = v;
+        fill[c] += 1;
+    }
+    (start, values)
 }

@@ -7,8 +7,8 @@
 //! its input, output and invariant:
 //!
 //! 1. `curves`: candidate pairs (bounding boxes, [`candidates`]) and the kernel's answer for
-//!    each; identical ellipses merged into one curve;
-//! 2. `incidences`: every common point seen from both its curves, Ω's corners added;
+//!    each; identical ellipses merged into one curve; Ω's corners;
+//! 2. `incidences`: every common point seen from both its curves, grouped by curve;
 //! 3. `order`: the exact order of the points along each curve;
 //! 4. `vertices`: equal positions united into vertices, with their contacts;
 //! 5. `split`: each curve split into sub-arcs with their containment sets;
@@ -301,8 +301,8 @@ impl Arrangement {
         let region = region.unwrap_or(&[]);
         let set = CurveSet::build(kernel, ellipses, region);
         let (n_curves, n_ell) = (set.curves.len(), set.ellipses);
-        let (col, neighbors) = Incidences::collect(set.meetings, n_curves - region.len(), region);
-        let order = CurveOrder::sort(kernel, &col, n_curves);
+        let (col, by_curve, neighbors) = Incidences::collect(set.meetings, n_curves);
+        let order = CurveOrder::sort(kernel, &col, by_curve);
         let mut union = VertexUnion::find(kernel, &order, &col);
         drop(order);
         // Every point lies on two curves: one position on each.

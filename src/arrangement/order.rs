@@ -1,11 +1,11 @@
 //! Phase 3 of [`Arrangement::build`](super::Arrangement::build): the order along each curve.
 //!
-//! Input: phase 2's incidences. Output: the incidences bucketed by curve, each bucket in
+//! Input: phase 2's incidences grouped by curve. Output: each group (bucket) in
 //! increasing exact order of its parameters. Invariant: `kernel.compare` of consecutive
 //! incidences of a bucket is never `Greater`; `Equal` ones (the same point met by several curves)
 //! are adjacent.
 
-use super::incidences::{Incidence, Incidences};
+use super::incidences::{ByCurve, Incidence, Incidences};
 use crate::kernel::ConicKernel;
 
 /// The output of phase 3.
@@ -15,25 +15,13 @@ pub(super) struct CurveOrder {
 }
 
 impl CurveOrder {
-    /// Runs phase 3 on the `n_curves` curves' incidences. Each bucket is sorted by the `f64`
-    /// keys (which orders every pair whose enclosures are disjoint), then one insertion pass with
-    /// the exact comparison fixes the rest (few, and adjacent).
-    pub fn sort<K: ConicKernel + ?Sized>(kernel: &K, col: &Incidences, n_curves: usize) -> Self {
-        let mut start = vec![0usize; n_curves + 1];
-        for i in &col.incs {
-            start[i.curve as usize + 1] += 1;
-        }
-        for c in 0..n_curves {
-            start[c + 1] += start[c];
-        }
-        let mut fill = start.clone();
-        let mut incs = col.incs.clone();
-        for inc in &col.incs {
-            incs[fill[inc.curve as usize]] = *inc;
-            fill[inc.curve as usize] += 1;
-        }
-        for c in 0..n_curves {
-            let bucket = &mut incs[start[c]..start[c + 1]];
+    /// Runs phase 3, sorting each curve's group of `by_curve` in place. Each group is sorted by
+    /// the `f64` keys (which orders every pair whose enclosures are disjoint), then one insertion
+    /// pass with the exact comparison fixes the rest (few, and adjacent).
+    pub fn sort<K: ConicKernel + ?Sized>(kernel: &K, col: &Incidences, by_curve: ByCurve) -> Self {
+        let ByCurve { mut incs, start } = by_curve;
+        for w in start.windows(2) {
+            let bucket = &mut incs[w[0]..w[1]];
             bucket.sort_unstable_by(|x, y| col.param(x).key().total_cmp(&col.param(y).key()));
             for i in 1..bucket.len() {
                 let mut j = i;

@@ -209,12 +209,13 @@ impl<'a, K: ConicKernel + ?Sized> Splitter<'a, K> {
     /// Crossing position `p`: each ellipse met there with odd multiplicity goes in or out.
     fn toggle_containment(&mut self, p: &Position) {
         for m in self.union.meets(p) {
-            if m.other < self.ellipses && m.multiplicity % 2 == 1 {
-                match self.inside.binary_search(&m.other) {
+            let other = m.other as usize;
+            if other < self.ellipses && m.multiplicity % 2 == 1 {
+                match self.inside.binary_search(&other) {
                     Ok(pos) => {
                         self.inside.remove(pos);
                     }
-                    Err(pos) => self.inside.insert(pos, m.other),
+                    Err(pos) => self.inside.insert(pos, other),
                 }
             }
         }

@@ -19,14 +19,21 @@ use std::ops::Range;
 /// Another curve meeting a curve at a position, with the multiplicity of the contact.
 #[derive(Clone, Copy)]
 pub(super) struct Meet {
-    pub other: usize,
+    pub other: u32,
     pub multiplicity: u8,
 }
 
 /// A distinct position along a curve: its first incidence and who meets the curve there.
 pub(super) struct Position {
     pub inc: Incidence,
-    pub meets: Range<usize>,
+    /// Where [`VertexUnion::meets`] keeps them (`u32`, as the incidences' indices).
+    meets: Range<u32>,
+}
+
+impl Position {
+    fn meets(&self) -> Range<usize> {
+        self.meets.start as usize..self.meets.end as usize
+    }
 }
 
 /// The output of phase 4.
@@ -65,11 +72,11 @@ impl VertexUnion {
                 } else {
                     positions.push(Position {
                         inc,
-                        meets: meets.len()..meets.len() + 1,
+                        meets: meets.len() as u32..meets.len() as u32 + 1,
                     });
                 }
                 meets.push(Meet {
-                    other: inc.other as usize,
+                    other: inc.other,
                     multiplicity: col.multiplicity(&inc),
                 });
             }
@@ -94,7 +101,7 @@ impl VertexUnion {
 
     /// The curves meeting at position `p`.
     pub fn meets(&self, p: &Position) -> &[Meet] {
-        &self.meets[p.meets.clone()]
+        &self.meets[p.meets()]
     }
 
     /// The vertex at position `p`.
@@ -107,11 +114,12 @@ impl VertexUnion {
         for c in 0..self.of_curve.len() {
             for p in &self.positions[self.of_curve[c].clone()] {
                 let v = self.vertex_of_point[col.id(&p.inc)];
-                for m in &self.meets[p.meets.clone()] {
-                    if c < m.other {
+                for m in &self.meets[p.meets()] {
+                    let other = m.other as usize;
+                    if c < other {
                         self.vertices[v].contacts.push(Contact {
                             a: c,
-                            b: m.other,
+                            b: other,
                             multiplicity: m.multiplicity,
                         });
                     }
