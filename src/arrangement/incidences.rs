@@ -135,7 +135,12 @@ pub(super) struct Neighbors {
 impl Neighbors {
     /// Each meeting's two curves listed under each other.
     fn new(n: usize, meetings: &[Meeting]) -> Self {
-        let (start, list) = group_by_curve(n, meetings, |_, m| [(m.a, m.b), (m.b, m.a)]);
+        let (start, list) = group_by_curve(
+            n,
+            meetings,
+            |_| 1,
+            |_, m, _, first| if first { m.b } else { m.a },
+        );
         Neighbors { start, list }
     }
 
@@ -146,51 +151,51 @@ impl Neighbors {
 }
 
 impl ByCurve {
-    /// Every point of `meetings` seen from its first curve, then from its second.
+    /// Every point of `meetings` seen from each of its two curves.
     fn fill(n: usize, meetings: &[Meeting]) -> Self {
-        let (start, incs) = group_by_curve(n, meetings, |list, m| {
-            (0..m.points.len() as u32).flat_map(move |index| {
-                [(m.a, m.b, true), (m.b, m.a, false)].map(|(curve, other, first)| {
-                    let inc = Incidence {
-                        other: other as u32,
-                        list,
-                        index,
-                        first,
-                    };
-                    (curve, inc)
-                })
-            })
-        });
+        let (start, incs) = group_by_curve(
+            n,
+            meetings,
+            |m| m.points.len(),
+            |list, m, index, first| Incidence {
+                other: (if first { m.b } else { m.a }) as u32,
+                list,
+                index: index as u32,
+                first,
+            },
+        );
         ByCurve { incs, start }
     }
 }
 
-/// The entries of every meeting (`entries(i, meeting i)` lists `(curve, value)` pairs) grouped
-/// by curve by a counting sort: the group starts (`n + 1`, the last is the total) and the values,
-/// in meeting order within each group. The values are written into one buffer of the final
-/// size.
-fn group_by_curve<'m, T, I>(
+/// A counting sort by curve of what each meeting gives its two curves: `per_curve(m)` entries to
+/// each, the `k`-th being `entry(i, m, k, first)` for meeting `i` seen from its first curve
+/// (`first`) or its second. Returns the group starts (`n + 1`, the last is the total) and the
+/// entries, in meeting order within each group, written into one buffer of the final size.
+fn group_by_curve<T: Copy + Default>(
     n: usize,
-    meetings: &'m [Meeting],
-    entries: impl Fn(u32, &'m Meeting) -> I,
-) -> (Vec<usize>, Vec<T>)
-where
-    T: Copy + Default,
-    I: IntoIterator<Item = (usize, T)>,
-{
-    let all = || (0u32..).zip(meetings).flat_map(|(i, m)| entries(i, m));
+    meetings: &[Meeting],
+    per_curve: impl Fn(&Meeting) -> usize,
+    entry: impl Fn(u32, &Meeting, usize, bool) -> T,
+) -> (Vec<usize>, Vec<T>) {
     let mut start = vec![0usize; n + 1];
-    for (c, _) in all() {
-        start[c + 1] += 1;
+    for m in meetings {
+        let k = per_curve(m);
+        start[m.a + 1] += k;
+        start[m.b + 1] += k;
     }
     for c in 0..n {
         start[c + 1] += start[c];
     }
     let mut fill = start[..n].to_vec();
-    let mut values = vec![T::default(); start[n]];
-    for (c, v) in all() {
-        values[fill[c]] = v;
-        fill[c] += 1;
+    let mut entries = vec![T::default(); start[n]];
+    for (i, m) in (0u32..).zip(meetings) {
+        for (curve, first) in [(m.a, true), (m.b, false)] {
+            for k in 0..per_curve(m) {
+                entries[fill[curve]] = entry(i, m, k, first);
+                fill[curve] += 1;
+            }
+        }
     }
-    (start, values)
+    (start, entries)
 }
