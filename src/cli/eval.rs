@@ -126,12 +126,20 @@ pub struct StateBounds(pub [[f64; 2]; 6]);
 
 impl Serialize for StateBounds {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(6))?;
-        for (name, v) in STATE_NAMES.iter().zip(&self.0) {
-            map.serialize_entry(name, v)?;
-        }
-        map.end()
+        by_state(&self.0, serializer)
     }
+}
+
+/// One value per state as a map keyed by the states' names ([`STATE_NAMES`]).
+fn by_state<T: Serialize, S: Serializer>(
+    values: &[T; 6],
+    serializer: S,
+) -> Result<S::Ok, S::Error> {
+    let mut map = serializer.serialize_map(Some(6))?;
+    for (name, v) in STATE_NAMES.iter().zip(values) {
+        map.serialize_entry(name, v)?;
+    }
+    map.end()
 }
 
 /// A vector over one agent's six states, e.g. a derivative of H, written as
@@ -147,11 +155,7 @@ pub struct StateVector(pub [f64; 6]);
 
 impl Serialize for StateVector {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
-        let mut map = serializer.serialize_map(Some(6))?;
-        for (name, v) in STATE_NAMES.iter().zip(&self.0) {
-            map.serialize_entry(name, v)?;
-        }
-        map.end()
+        by_state(&self.0, serializer)
     }
 }
 
