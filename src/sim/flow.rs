@@ -216,18 +216,12 @@ impl Integrator<'_> {
         let mut y: Vec<f64> = y0
             .iter()
             .zip(&f0)
-            .map(|(a, f)| a + c.mu_tilde[1] * h * f)
+            .map(|(a, f)| a + c.stages[1].mu_tilde * h * f)
             .collect();
-        for j in 2..=s {
+        for stage in &c.stages[2..=s] {
             let f = self.eval(&y).v;
             let next: Vec<f64> = (0..y0.len())
-                .map(|k| {
-                    (1.0 - c.mu[j] - c.nu[j]) * y0[k]
-                        + c.mu[j] * y[k]
-                        + c.nu[j] * prev[k]
-                        + c.mu_tilde[j] * h * f[k]
-                        + c.gamma_tilde[j] * h * f0[k]
-                })
+                .map(|k| stage.combine(y0[k], y[k], prev[k], h, f[k], f0[k]))
                 .collect();
             prev = std::mem::replace(&mut y, next);
         }

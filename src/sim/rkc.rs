@@ -13,15 +13,33 @@ const DAMPING: f64 = 2.0 / 13.0;
 /// The most stages a step may take (β(200) ≈ 26 000).
 pub(crate) const MAX_STAGES: usize = 200;
 
-/// The recurrence coefficients of the s-stage method: for j ≥ 1,
+/// The recurrence coefficients of one stage j ≥ 1 of the method:
 /// Y_j = (1 − μ_j − ν_j)·y₀ + μ_j·Y_{j−1} + ν_j·Y_{j−2} + μ̃_j·h·F(Y_{j−1}) + γ̃_j·h·F(y₀)
 /// (μ₁ = 1, ν₁ = γ̃₁ = 0).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Stage {
+    pub mu: f64,
+    pub nu: f64,
+    pub mu_tilde: f64,
+    pub gamma_tilde: f64,
+}
+
+impl Stage {
+    /// One component of Y_j from those of y₀, Y_{j−1}, Y_{j−2}, F(Y_{j−1}) and F(y₀).
+    pub fn combine(&self, y0: f64, y1: f64, y2: f64, h: f64, f1: f64, f0: f64) -> f64 {
+        (1.0 - self.mu - self.nu) * y0
+            + self.mu * y1
+            + self.nu * y2
+            + self.mu_tilde * h * f1
+            + self.gamma_tilde * h * f0
+    }
+}
+
+/// The coefficients of the s-stage method.
 #[derive(Debug, Clone)]
 pub(crate) struct Coefficients {
-    pub mu: Vec<f64>,
-    pub nu: Vec<f64>,
-    pub mu_tilde: Vec<f64>,
-    pub gamma_tilde: Vec<f64>,
+    /// Stage j at index j, 1 ≤ j ≤ s (index 0 unused).
+    pub stages: Vec<Stage>,
     /// The stability boundary β(s): stable for h·λ ∈ [−β, 0].
     pub beta: f64,
 }
@@ -50,25 +68,23 @@ impl Coefficients {
             .collect();
         (b[0], b[1]) = (b[2], b[2]);
         let a = |j: usize| 1.0 - b[j] * t[j];
-        let (mut mu, mut nu, mut mu_tilde, mut gamma_tilde) = (
-            vec![0.0; s + 1],
-            vec![0.0; s + 1],
-            vec![0.0; s + 1],
-            vec![0.0; s + 1],
-        );
-        mu[1] = 1.0;
-        mu_tilde[1] = b[1] * w1;
+        let mut stages = vec![Stage::default(); s + 1];
+        stages[1] = Stage {
+            mu: 1.0,
+            mu_tilde: b[1] * w1,
+            ..Stage::default()
+        };
         for j in 2..=s {
-            mu[j] = 2.0 * b[j] * w0 / b[j - 1];
-            nu[j] = -b[j] / b[j - 2];
-            mu_tilde[j] = 2.0 * b[j] * w1 / b[j - 1];
-            gamma_tilde[j] = -a(j - 1) * mu_tilde[j];
+            let mu_tilde = 2.0 * b[j] * w1 / b[j - 1];
+            stages[j] = Stage {
+                mu: 2.0 * b[j] * w0 / b[j - 1],
+                nu: -b[j] / b[j - 2],
+                mu_tilde,
+                gamma_tilde: -a(j - 1) * mu_tilde,
+            };
         }
         Coefficients {
-            mu,
-            nu,
-            mu_tilde,
-            gamma_tilde,
+            stages,
             beta: (1.0 + w0) / w1,
         }
     }
@@ -125,14 +141,9 @@ mod tests {
     /// One step of y' = λy from y = 1.
     fn step(s: usize, z: f64) -> f64 {
         let c = Coefficients::new(s);
-        let (mut prev, mut cur) = (1.0, 1.0 + c.mu_tilde[1] * z);
-        for j in 2..=s {
-            let next = (1.0 - c.mu[j] - c.nu[j])
-                + c.mu[j] * cur
-                + c.nu[j] * prev
-                + c.mu_tilde[j] * z * cur
-                + c.gamma_tilde[j] * z;
-            (prev, cur) = (cur, next);
+        let (mut prev, mut cur) = (1.0, 1.0 + c.stages[1].mu_tilde * z);
+        for stage in &c.stages[2..] {
+            (prev, cur) = (cur, stage.combine(1.0, cur, prev, z, cur, 1.0));
         }
         cur
     }
