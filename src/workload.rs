@@ -30,6 +30,25 @@ impl Rng {
     }
 }
 
+/// Runs `case(rng, s)` `per_scale` times at each scale s = 2^e, e in `exponents`, drawing from
+/// one generator seeded `seed`: the kernel's tests that a predicate holds at every scale,
+/// underflowing and overflowing ones included.
+#[cfg(test)]
+pub(crate) fn at_scales(
+    seed: u64,
+    exponents: impl Iterator<Item = i32>,
+    per_scale: usize,
+    mut case: impl FnMut(&mut Rng, f64),
+) {
+    let mut rng = Rng::new(seed);
+    for e in exponents {
+        let s = 2f64.powi(e);
+        for _ in 0..per_scale {
+            case(&mut rng, s);
+        }
+    }
+}
+
 /// The side of the square holding `n` ellipses of mean semi-axis 0.3 so that each overlaps
 /// about three others: the expected number of centres within the overlap distance is
 /// n·π·d²/L² with d ≈ 0.6 the mean sum of semi-axes, set to 3.

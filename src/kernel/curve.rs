@@ -339,21 +339,17 @@ mod tests {
     fn radii_bound_the_singular_values_exactly() {
         // Near-circular matrices (where F² − 4D² cancels), at scales from 2⁻¹⁰⁷⁰ to 2¹⁰⁰⁰, in
         // both the plain and the outward-rounded regime.
-        let mut rng = crate::workload::Rng::new(16);
-        for e in (-1070..=1000).step_by(10) {
-            let s = 2f64.powi(e);
-            for _ in 0..40 {
-                let t = rng.range(0.0, 6.3);
-                let eps = 2f64.powi(-(rng.range(0.0, 60.0) as i32));
-                let (c, si) = (t.cos(), t.sin());
-                let m = [
-                    [c * s, -si * s * (1.0 + eps)],
-                    [si * s, c * s * (1.0 + eps)],
-                ];
-                if let Ok(ell) = Ellipse::new([0.0, 0.0], m) {
-                    assert!(bounds_hold(&ell.m), "{m:?}");
-                }
+        crate::workload::at_scales(16, (-1070..=1000).step_by(10), 40, |rng, s| {
+            let t = rng.range(0.0, 6.3);
+            let eps = 2f64.powi(-(rng.range(0.0, 60.0) as i32));
+            let (c, si) = (t.cos(), t.sin());
+            let m = [
+                [c * s, -si * s * (1.0 + eps)],
+                [si * s, c * s * (1.0 + eps)],
+            ];
+            if let Ok(ell) = Ellipse::new([0.0, 0.0], m) {
+                assert!(bounds_hold(&ell.m), "{m:?}");
             }
-        }
+        });
     }
 }

@@ -100,29 +100,24 @@ mod tests {
     /// underflowing and overflowing ones included.
     #[test]
     fn filter_agrees_with_exact_at_every_scale() {
-        let mut rng = crate::workload::Rng::new(7);
-        for e in (-1074..=1023).step_by(7) {
-            let s = 2f64.powi(e);
-            for _ in 0..20 {
-                let p =
-                    |r: &mut crate::workload::Rng| [r.range(-1.0, 1.0) * s, r.range(-1.0, 1.0) * s];
-                let (a, b) = (p(&mut rng), p(&mut rng));
-                // A point on the line ab (rounded), so the sign is decided by the roundings.
-                let t = rng.range(-2.0, 2.0);
-                let c = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
-                if c.iter().all(|v| v.is_finite()) {
-                    assert_eq!(
-                        orient2d(a, b, c),
-                        Some(orient2d_exact(a, b, c)),
-                        "{a:?} {b:?} {c:?}"
-                    );
-                    assert_eq!(
-                        filtered(a, b, c),
-                        Some(orient2d_exact(a, b, c)),
-                        "{a:?} {b:?} {c:?}"
-                    );
-                }
+        crate::workload::at_scales(7, (-1074..=1023).step_by(7), 20, |rng, s| {
+            let mut p = || [rng.range(-1.0, 1.0) * s, rng.range(-1.0, 1.0) * s];
+            let (a, b) = (p(), p());
+            // A point on the line ab (rounded), so the sign is decided by the roundings.
+            let t = rng.range(-2.0, 2.0);
+            let c = [a[0] + t * (b[0] - a[0]), a[1] + t * (b[1] - a[1])];
+            if c.iter().all(|v| v.is_finite()) {
+                assert_eq!(
+                    orient2d(a, b, c),
+                    Some(orient2d_exact(a, b, c)),
+                    "{a:?} {b:?} {c:?}"
+                );
+                assert_eq!(
+                    filtered(a, b, c),
+                    Some(orient2d_exact(a, b, c)),
+                    "{a:?} {b:?} {c:?}"
+                );
             }
-        }
+        });
     }
 }
