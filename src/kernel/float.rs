@@ -15,7 +15,7 @@ use super::orientation::HorizontalTangents;
 use super::param::{Param, angle_to_key, key_of_t};
 use super::polys::{self, ellipse_on_line, quartic};
 use super::quartic::{cubic_largest_root, float_real_roots};
-use super::traits::ConicKernel;
+use super::traits::{ConicKernel, KernelInfo};
 use super::{SamplePoint, checked_sample};
 use std::cmp::Ordering;
 
@@ -135,12 +135,8 @@ fn sign(v: f64) -> i8 {
 }
 
 impl ConicKernel for FloatKernel {
-    fn name(&self) -> &'static str {
-        "float"
-    }
-
-    fn is_certified(&self) -> bool {
-        false
+    fn info(&self) -> KernelInfo {
+        KernelInfo::new("float", false)
     }
 
     fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection {

@@ -56,7 +56,7 @@ pub use orientation::{Heading, HorizontalTangents};
 pub use param::{Param, angle_to_key, key_to_angle};
 pub(crate) use param::{rational_to_f64_down, rational_to_f64_up};
 pub use refine::RefinedParam;
-pub use traits::ConicKernel;
+pub use traits::{ConicKernel, KernelInfo};
 
 use counters::AtomicCounters;
 use param::ExactParam;
@@ -138,12 +138,8 @@ impl Kernel {
 }
 
 impl ConicKernel for Kernel {
-    fn name(&self) -> &'static str {
-        "certified"
-    }
-
-    fn is_certified(&self) -> bool {
-        true
+    fn info(&self) -> KernelInfo {
+        KernelInfo::new("certified", true)
     }
 
     fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection {

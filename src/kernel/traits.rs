@@ -17,6 +17,29 @@ use super::refine::{self, RefinedParam};
 use super::{Param, Sample, SamplePoint};
 use std::cmp::Ordering;
 
+/// A kernel's name for reports, and whether it decides every answer correctly for every finite
+/// input ([`ConicKernel::info`]).
+///
+/// ```
+/// use ptzcov::kernel::{ConicKernel, FloatKernel, Kernel, KernelInfo};
+/// assert_eq!(Kernel::new().info(), KernelInfo::new("certified", true));
+/// assert!(!FloatKernel::new().is_certified());
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct KernelInfo {
+    /// A short name for reports.
+    pub name: &'static str,
+    /// Whether every answer is decided correctly for every finite input.
+    pub certified: bool,
+}
+
+impl KernelInfo {
+    /// The kernel called `name`, certified or not.
+    pub const fn new(name: &'static str, certified: bool) -> Self {
+        KernelInfo { name, certified }
+    }
+}
+
 /// The predicates and constructions on ellipses and segments that the combinatorics use.
 ///
 /// ```
@@ -32,13 +55,20 @@ use std::cmp::Ordering;
 /// assert_ne!(relation(&FloatKernel::new(), &a, &b), crossing);
 /// ```
 pub trait ConicKernel: Sync {
+    /// What the kernel is and what it promises.
+    fn info(&self) -> KernelInfo;
+
     /// A short name for reports: `"certified"`, `"float"`.
-    fn name(&self) -> &'static str;
+    fn name(&self) -> &'static str {
+        self.info().name
+    }
 
     /// Whether every answer is decided correctly for every finite input. Only then do the
     /// arrangement and the partition check their invariants after each build in debug builds (a
     /// plain kernel's answers may break them: that is what it measures).
-    fn is_certified(&self) -> bool;
+    fn is_certified(&self) -> bool {
+        self.info().certified
+    }
 
     /// The relation and common points of two ellipses, in increasing order along `a`.
     fn intersect_ellipses(&self, a: &Ellipse, b: &Ellipse) -> EllipseIntersection;
