@@ -20,7 +20,7 @@ from __future__ import annotations
 import json
 import math
 from dataclasses import dataclass, field
-from typing import Any, NamedTuple, Sequence
+from typing import Any, NamedTuple, Sequence, TypedDict, Unpack
 
 import numpy as np
 
@@ -33,6 +33,7 @@ __all__ = [
     "Evaluation",
     "Scenario",
     "ScenarioError",
+    "SimulateOptions",
     "Simulation",
     "STATE_NAMES",
     "arrangement",
@@ -252,15 +253,22 @@ class Simulation:
         return self.states[:, :, :2]
 
 
+class SimulateOptions(TypedDict, total=False):
+    """The keyword options of :func:`simulate`, passed on to the native ``simulate_files``
+    (whose signature, in ``_native.pyi``, gives their defaults: none, and ``record_steps=False``).
+    """
+
+    rtol: float
+    atol: float
+    output_dt: float
+    record_steps: bool
+
+
 def simulate(
     scenario: Scenario,
     mode: str = "flow",
     t_final: float | None = None,
-    *,
-    rtol: float | None = None,
-    atol: float | None = None,
-    output_dt: float | None = None,
-    record_steps: bool = False,
+    **options: Unpack[SimulateOptions],
 ) -> Simulation:
     """Simulates the scenario under the control law, as ``ptzcov simulate`` does, with its
     options.
@@ -273,7 +281,7 @@ def simulate(
     Returns a :class:`Simulation`; raises :class:`ScenarioError` for a bad option (the CLI's
     messages where the CLI has one). Releases the GIL while it runs.
     """
-    files = _native.simulate_files(scenario, mode, t_final, rtol, atol, output_dt, record_steps)
+    files = _native.simulate_files(scenario, mode, t_final, **options)
     traj = json.loads(files["trajectory.json"])
     time = np.array(traj["time"], dtype=np.float64)
     states = np.array([[a[k] for k in STATE_NAMES] for a in traj["agents"]], dtype=np.float64)
