@@ -2,9 +2,9 @@
 //! the library's validator, written back as the JSON the file would hold.
 
 use crate::{detached, scenario_error};
-use ptzcov::scenario::{Scenario as Validated, ScenarioError, ScenarioFile};
+use ptzcov::scenario::{Problem, Scenario as Validated, ScenarioError, ScenarioFile};
 use pyo3::prelude::*;
-use pyo3::types::PyTuple;
+use pyo3::types::{PyDict, PyFloat, PyList, PyTuple};
 use std::path::PathBuf;
 
 /// A validated scenario: Ω, the agents with their states and limits, the camera mode, quality,
@@ -17,6 +17,30 @@ pub struct Scenario {
 /// Every problem of `e`, as the CLI prints them.
 fn problems(py: Python<'_>, e: ScenarioError) -> PyErr {
     scenario_error(py, e.problems.iter().map(ToString::to_string).collect())
+}
+
+/// Every non-finite float in `v` (dicts and lists walked in order) as the validator words it,
+/// with its field path in the validator's notation (`agents[1].x`).
+fn non_finite(v: &Bound<'_, PyAny>, path: String, out: &mut Vec<Problem>) {
+    if let Ok(d) = v.downcast::<PyDict>() {
+        for (k, v) in d.iter() {
+            let key = k.str().map_or_else(|_| "?".to_string(), |k| k.to_string());
+            let field = if path.is_empty() {
+                key
+            } else {
+                format!("{path}.{key}")
+            };
+            non_finite(&v, field, out);
+        }
+    } else if let Ok(l) = v.downcast::<PyList>() {
+        for (i, v) in l.iter().enumerate() {
+            non_finite(&v, format!("{path}[{i}]"), out);
+        }
+    } else if let Ok(x) = v.downcast::<PyFloat>().map(|f| f.value()) {
+        if !x.is_finite() {
+            out.push(Problem::new(path, format!("not a finite number ({x})")));
+        }
+    }
 }
 
 /// Reads and validates a scenario file (.json or .toml).
@@ -49,6 +73,13 @@ impl Scenario {
     /// the checks and messages are the file's); raises `ScenarioError` listing every problem.
     #[staticmethod]
     fn from_dict(py: Python<'_>, d: &Bound<'_, PyAny>) -> PyResult<Scenario> {
+        // JSON has no NaN or infinity: name the field here rather than report a column of
+        // text the user never wrote.
+        let mut bad = Vec::new();
+        non_finite(d, String::new(), &mut bad);
+        if !bad.is_empty() {
+            return Err(problems(py, ScenarioError { problems: bad }));
+        }
         let text: String = py.import("json")?.call_method1("dumps", (d,))?.extract()?;
         scenario_from_json(py, &text)
     }

@@ -89,3 +89,13 @@ def test_bad_options_are_scenario_errors():
     with pytest.raises(ptzcov.ScenarioError) as err:
         ptzcov.simulate(s, t_final=1e300)
     assert err.value.problems == run.errors
+
+
+def test_from_dict_names_every_non_finite_field_as_the_validator_does():
+    d = ptzcov.load_scenario("data/case_study_I.json").to_dict()
+    d["agents"][1]["x"] = float("nan")
+    d["agents"][2]["delta_max"] = float("inf")
+    with pytest.raises(ptzcov.ScenarioError) as err:
+        ptzcov.Scenario.from_dict(d)
+    assert err.value.problems == ["agents[1].x: not a finite number (NaN)",
+                                  "agents[2].delta_max: not a finite number (inf)"]
