@@ -11,7 +11,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 mod cli;
-use cli::{bad_input, data, keys, scratch, success};
+use cli::{bad_input, data, keys, listing, scratch, success};
 
 /// The files of one run's folder.
 const RUN_FILES: [&str; 7] = [
@@ -35,16 +35,6 @@ fn simulate(name: &str, dir: &Path, extra: &[&str]) -> String {
     ];
     args.extend(extra);
     success(&args)
-}
-
-/// The names in a folder, sorted.
-fn listing(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .expect("the folder exists")
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
 }
 
 fn read(path: &Path) -> String {

@@ -4,7 +4,7 @@
 #[path = "../cli/mod.rs"]
 mod cli;
 
-use cli::{bad_input, data, run, scratch};
+use cli::{bad_input, data, listing, run, scratch};
 use ptzcov::cli::eval::check_report;
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -19,16 +19,6 @@ fn case(name: &str) -> PathBuf {
 
 fn text(p: &Path) -> &str {
     p.to_str().expect("UTF-8 path")
-}
-
-/// The names in a folder, hidden ones included, sorted.
-fn listing(dir: &Path) -> Vec<String> {
-    let mut names: Vec<String> = std::fs::read_dir(dir)
-        .expect("the folder exists")
-        .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
-        .collect();
-    names.sort();
-    names
 }
 
 /// `eval --json` of `file` must be refused as bad input with one `error: FIELD: …` line per
