@@ -21,7 +21,9 @@ pub mod ranges;
 mod text;
 mod validate;
 
-use crate::coverage::{AgentLimits, AgentState, CameraMode};
+use crate::coverage::{
+    AgentLimits, AgentState, CameraMode, FootprintModel, GuaranteedModel, Model,
+};
 use serde::{Deserialize, Serialize};
 
 pub use error::{Problem, ScenarioError};
@@ -41,6 +43,11 @@ pub struct ScenarioFile {
     /// `"ptz"` (default) or `"downward"`.
     #[serde(default, with = "CameraModeDef")]
     pub camera: CameraMode,
+    /// The footprint and guaranteed-region model, `{"footprint": "paper" | "exact",
+    /// "guaranteed": "paper" | "inscribed"}`; each part defaults to the paper's, and the
+    /// paper's model is not written.
+    #[serde(default, skip_serializing_if = "Model::is_paper", with = "ModelDef")]
+    pub model: Model,
     /// The density φ; default `{"kind": "uniform"}`.
     #[serde(default)]
     pub density: DensitySpec,
@@ -57,6 +64,32 @@ pub struct ScenarioFile {
 enum CameraModeDef {
     Ptz,
     Downward,
+}
+
+/// The file's spelling of [`Model`].
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "Model", deny_unknown_fields)]
+struct ModelDef {
+    #[serde(default, with = "FootprintModelDef")]
+    footprint: FootprintModel,
+    #[serde(default, with = "GuaranteedModelDef")]
+    guaranteed: GuaranteedModel,
+}
+
+/// The file's spelling of [`FootprintModel`].
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "FootprintModel", rename_all = "lowercase")]
+enum FootprintModelDef {
+    Paper,
+    Exact,
+}
+
+/// The file's spelling of [`GuaranteedModel`].
+#[derive(Serialize, Deserialize)]
+#[serde(remote = "GuaranteedModel", rename_all = "lowercase")]
+enum GuaranteedModelDef {
+    Paper,
+    Inscribed,
 }
 
 /// One agent: its state X_i = (x, y, z, θ, h, δ), its limits and its uncertainty radius r.

@@ -69,6 +69,7 @@ fn assert_report_consistent(report: &Value, swarm: &Swarm, masses: bool) {
         "cell_pieces",
         "center",
         "guaranteed_axes",
+        "model_error",
         "quality",
     ];
     let mut common_keys = vec!["agents", "area", "quality"];

@@ -4,6 +4,7 @@
 use super::Failure;
 use super::arrangement::ArrangementSize;
 use crate::certify;
+use crate::coverage::camera::shortfall::ModelError;
 use crate::coverage::local::local_views;
 use crate::coverage::{Loop, Partition, STATE_NAMES, Swarm, gradient, neighbors};
 use crate::kernel::{Counters, Kernel};
@@ -83,9 +84,11 @@ pub struct AgentReport {
     pub b: f64,
     /// Centre q_c, eq. (6).
     pub center: [f64; 2],
-    /// Semi-axes (a − r, b − r) of the guaranteed region, eq. (9); the region is empty unless
-    /// both are positive.
+    /// Semi-axes of the guaranteed region: (a − r, b − r) with eq. (9), the region empty unless
+    /// both are positive; (0, 0) for an empty inscribed region.
     pub guaranteed_axes: [f64; 2],
+    /// How far eq. (5) is from the exact footprint and eq. (9) from the truly guaranteed region.
+    pub model_error: ModelError,
     /// |W_i|, eq. (14).
     pub cell_area: f64,
     /// The number of connected pieces of W_i (0 for an empty cell).
@@ -209,7 +212,7 @@ impl EvalReport {
             .iter()
             .enumerate()
             .map(|(i, agent)| {
-                let f = agent.footprint();
+                let f = swarm.footprint(i);
                 let g = &gradients[i];
                 let kink = |side| (!g.differentiable()).then_some(StateVector(side));
                 let local = &locals[i];
@@ -218,7 +221,8 @@ impl EvalReport {
                     a: f.a,
                     b: f.b,
                     center: f.center,
-                    guaranteed_axes: f.guaranteed_axes(agent.limits.r),
+                    guaranteed_axes: swarm.guaranteed_axes(i).unwrap_or([0.0; 2]),
+                    model_error: ModelError::of(&agent.state, agent.limits.r, &swarm.model),
                     cell_area: p.cell_area[i],
                     cell_pieces: pieces[i],
                     cell_mass: mass(&p.cell_mass, i),

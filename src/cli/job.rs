@@ -166,6 +166,10 @@ pub struct RunRow {
     pub case: Option<&'static str>,
     /// `"ptz"` or `"downward"`.
     pub camera: &'static str,
+    /// The footprint and guaranteed-region model, e.g. `"exact+inscribed"`; absent for the
+    /// paper's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
     /// `"flow"`, `"fixed"` or `"monotone"`.
     pub mode: &'static str,
     /// H at the final states.
@@ -338,6 +342,7 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
         run: RunRow {
             case: job.case,
             camera: swarm.camera.name(),
+            model: (!swarm.model.is_paper()).then(|| swarm.model.name()),
             mode: st.mode.name(),
             final_h: last.objective,
             initial_h: first.objective,

@@ -49,7 +49,10 @@ fn default_data() -> PathBuf {
 fn downward(scenario: &Scenario) -> Result<Scenario, Failure> {
     let mut file = scenario.file.clone();
     file.camera = CameraMode::Downward;
-    file.agents.iter_mut().for_each(|a| a.h = 0.0);
+    let camera = file.camera.camera();
+    for a in &mut file.agents {
+        *a = a.with_state(&camera.start_state(a.state()));
+    }
     file.validate().map_err(|e| {
         Failure::bad_input(
             e.problems

@@ -166,7 +166,6 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
     let d: &dyn Density = &local_density;
     (0..swarm.agents.len())
         .map(|i| {
-            let agent = &swarm.agents[i];
             let mut right = [0.0; 6];
             let mut left = [0.0; 6];
             let Some(c) = p.curve_of_agent[i] else {
@@ -182,7 +181,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
             let Curve::Ellipse(e) = arr.curves[c].curve else {
                 unreachable!("agents own ellipses")
             };
-            let vel = BoundaryVelocity::of(&agent.state, agent.limits.r);
+            let vel = swarm.boundary_velocity(i);
             let fl = Flux::of(&e, &vel);
             let owners = &arr.curves[c].owners;
             let fi = p.quality[i];
@@ -354,8 +353,7 @@ fn split_flux(
 /// agent with an empty region (H does not depend on it to first order).
 pub fn appearing_region(p: &Partition, swarm: &Swarm, i: usize) -> Option<([f64; 6], [f64; 6])> {
     let seg = AppearingSegment::of(swarm, i)?;
-    let agent = &swarm.agents[i];
-    let vel = BoundaryVelocity::of(&agent.state, agent.limits.r);
+    let vel = swarm.boundary_velocity(i);
     // The rate of the vanishing semi-axis: its direction's component of the Jacobian's column.
     let rates: [f64; 6] = std::array::from_fn(|k| {
         let col = seg.minor_column;
@@ -386,9 +384,8 @@ pub struct AppearingSegment {
 impl AppearingSegment {
     /// The segment of agent `i`, if its guaranteed region is exactly at the threshold.
     pub fn of(swarm: &Swarm, i: usize) -> Option<Self> {
-        let agent = &swarm.agents[i];
-        let f = agent.footprint();
-        let [ga, gb] = f.guaranteed_axes(agent.limits.r);
+        let f = swarm.footprint(i);
+        let [ga, gb] = swarm.guaranteed_axes(i)?;
         let (sin, cos) = f.theta.sin_cos();
         let (w, wp) = ([cos, sin], [-sin, cos]);
         let (half_length, major, minor, minor_column) = if gb == 0.0 && ga > 0.0 {

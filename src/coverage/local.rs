@@ -108,6 +108,7 @@ fn view_with<K: ConicKernel + ?Sized>(
             .map(|j| swarm.agents[j])
             .collect(),
         camera: swarm.camera,
+        model: swarm.model,
         quality_fn: swarm.quality_fn.clone(),
         density: swarm.density.clone(),
     };

@@ -17,7 +17,10 @@ pub mod quality;
 pub mod region;
 pub mod swarm;
 
-pub use camera::{AgentLimits, AgentState, BoundaryVelocity, CameraMode, Footprint, STATE_NAMES};
+pub use camera::{
+    AgentLimits, AgentState, BoundaryVelocity, Camera, CameraMode, Footprint, FootprintModel,
+    GuaranteedModel, Model, STATE_NAMES,
+};
 pub use density::{Density, GaussianBump, GaussianMixture, Uniform};
 pub use frame::{Frame, FrameDensity, Shifted};
 pub use gradient::{AgentGradient, gradient, neighbors};

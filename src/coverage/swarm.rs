@@ -1,6 +1,8 @@
-//! A swarm on Ω: agents with states and limits, the camera mode, quality and density.
+//! A swarm on Ω: agents with states and limits, the camera and its model, quality and density.
 
-use super::camera::{AgentLimits, AgentState, CameraMode, Footprint};
+use super::camera::{
+    AgentLimits, AgentState, BoundaryVelocity, Camera, CameraMode, Footprint, Model,
+};
 use super::density::{Density, Uniform};
 use super::frame::Frame;
 use super::quality::{PaperQuality, QualityFunction};
@@ -18,23 +20,28 @@ pub struct Agent {
 }
 
 impl Agent {
-    /// The sensing ellipse, eqs. (2)–(6).
+    /// The paper's sensing ellipse, eqs. (2)–(6) ([`Swarm::footprint`] follows the swarm's
+    /// model).
     pub fn footprint(&self) -> Footprint {
         Footprint::of(&self.state)
     }
 
-    /// The guaranteed sensed region, eq. (9); `None` when empty.
+    /// The paper's guaranteed sensed region, eq. (9); `None` when empty
+    /// ([`Swarm::guaranteed_ellipse`] follows the swarm's model).
     pub fn guaranteed_ellipse(&self) -> Option<Ellipse> {
         self.footprint().guaranteed_ellipse(self.limits.r)
     }
 
-    /// The guaranteed sensed region in `frame`'s local coordinates: eqs. (2)–(9) evaluated from
-    /// the local ground position q − o, so the footprint centre q − o + w·z·(…) is computed
-    /// from local numbers.
-    pub fn guaranteed_ellipse_in(&self, frame: &Frame) -> Option<Ellipse> {
+    /// The state with the ground position in `frame`'s local coordinates q − o, so that the
+    /// footprint centre q − o + w·z·(…) is computed from local numbers.
+    pub fn local_state(&self, frame: &Frame) -> AgentState {
         let [x, y] = frame.to_local([self.state.x, self.state.y]);
-        let state = AgentState { x, y, ..self.state };
-        Footprint::of(&state).guaranteed_ellipse(self.limits.r)
+        AgentState { x, y, ..self.state }
+    }
+
+    /// The paper's guaranteed sensed region in `frame`'s local coordinates.
+    pub fn guaranteed_ellipse_in(&self, frame: &Frame) -> Option<Ellipse> {
+        Footprint::of(&self.local_state(frame)).guaranteed_ellipse(self.limits.r)
     }
 }
 
@@ -56,6 +63,8 @@ pub struct Swarm {
     pub agents: Vec<Agent>,
     /// Camera mode shared by all agents.
     pub camera: CameraMode,
+    /// The footprint and guaranteed-region model (the paper's by default).
+    pub model: Model,
     /// Quality function f (eq. 12 by default).
     pub quality_fn: Arc<dyn QualityFunction>,
     /// Density φ (φ = 1 by default).
@@ -68,17 +77,19 @@ impl std::fmt::Debug for Swarm {
             .field("region", &self.region)
             .field("agents", &self.agents)
             .field("camera", &self.camera)
+            .field("model", &self.model)
             .finish_non_exhaustive()
     }
 }
 
 impl Swarm {
-    /// A swarm with the paper's quality and φ = 1.
+    /// A swarm with the paper's model and quality and φ = 1.
     pub fn new(region: Region, agents: Vec<Agent>, camera: CameraMode) -> Self {
         Swarm {
             region,
             agents,
             camera,
+            model: Model::default(),
             quality_fn: Arc::new(PaperQuality),
             density: Arc::new(Uniform),
         }
@@ -96,9 +107,43 @@ impl Swarm {
         self.quality_fn.gradient(&a.state, &a.limits)
     }
 
+    /// The camera the agents carry.
+    pub fn camera(&self) -> &'static dyn Camera {
+        self.camera.camera()
+    }
+
+    /// The sensing ellipse of agent `i` under the swarm's model.
+    pub fn footprint(&self, i: usize) -> Footprint {
+        self.camera().footprint(&self.agents[i].state, &self.model)
+    }
+
+    /// The guaranteed semi-axes of agent `i` under the swarm's model (`None` or an axis ≤ 0:
+    /// empty).
+    pub fn guaranteed_axes(&self, i: usize) -> Option<[f64; 2]> {
+        let a = &self.agents[i];
+        self.camera()
+            .guaranteed_axes(&a.state, a.limits.r, &self.model)
+    }
+
+    /// The guaranteed region of agent `i` under the swarm's model; `None` when empty.
+    pub fn guaranteed_ellipse(&self, i: usize) -> Option<Ellipse> {
+        let a = &self.agents[i];
+        self.camera()
+            .guaranteed_ellipse(&a.state, a.limits.r, &self.model)
+    }
+
+    /// The boundary Jacobians of agent `i`'s guaranteed region (eqs. 23–27).
+    pub fn boundary_velocity(&self, i: usize) -> BoundaryVelocity {
+        let a = &self.agents[i];
+        self.camera()
+            .boundary_velocity(&a.state, a.limits.r, &self.model)
+    }
+
     /// The guaranteed ellipses, `None` where empty.
     pub fn guaranteed_ellipses(&self) -> Vec<Option<Ellipse>> {
-        self.agents.iter().map(Agent::guaranteed_ellipse).collect()
+        (0..self.agents.len())
+            .map(|i| self.guaranteed_ellipse(i))
+            .collect()
     }
 
     /// The frame the partition is computed in, and Ω in it ([`Frame::for_region`]).
@@ -109,9 +154,10 @@ impl Swarm {
     /// The guaranteed ellipses in `frame`'s local coordinates, `None` where empty: the curves
     /// the partition is built from.
     pub fn guaranteed_ellipses_in(&self, frame: &Frame) -> Vec<Option<Ellipse>> {
+        let camera = self.camera();
         self.agents
             .iter()
-            .map(|a| a.guaranteed_ellipse_in(frame))
+            .map(|a| camera.guaranteed_ellipse(&a.local_state(frame), a.limits.r, &self.model))
             .collect()
     }
 }

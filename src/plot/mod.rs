@@ -52,15 +52,10 @@ pub fn configuration(swarm: &Swarm) -> Result<String, PlotError> {
 fn draw_model(canvas: &mut SvgCanvas, swarm: &Swarm) {
     canvas.polygon(swarm.region.vertices(), &Style::stroke("black", 1.5));
     let dashed_red = Style::stroke("red", 1.2).dashed("6 4");
-    for a in &swarm.agents {
-        if a.guaranteed_ellipse().is_some() {
-            let f = a.footprint();
-            canvas.ellipse_path(
-                f.center,
-                f.guaranteed_axes(a.limits.r),
-                f.theta,
-                &dashed_red,
-            );
+    for i in 0..swarm.agents.len() {
+        if let (Some(axes), Some(_)) = (swarm.guaranteed_axes(i), swarm.guaranteed_ellipse(i)) {
+            let f = swarm.footprint(i);
+            canvas.ellipse_path(f.center, axes, f.theta, &dashed_red);
         }
     }
     // Labels sit 4 px right of and above their dot.

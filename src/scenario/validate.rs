@@ -81,6 +81,7 @@ impl ScenarioFile {
                     limits: a.limits(),
                 });
                 let mut swarm = Swarm::new(region, agents.collect(), self.camera);
+                swarm.model = self.model;
                 swarm.density = density;
                 Ok(Scenario {
                     swarm,
@@ -187,15 +188,24 @@ fn agent(i: usize, a: &AgentSpec, camera: CameraMode, region: Option<&Region>, p
     if z_ok && a.z.is_finite() && !(a.z_min..=a.z_max).contains(&a.z) {
         p.push(f("z"), outside(a.z, a.z_min, a.z_max));
     }
-    if camera == CameraMode::Downward && a.h != 0.0 && a.h.is_finite() {
-        p.push(f("h"), "must be 0 for camera \"downward\"");
-    } else if h_ok && a.h.is_finite() && a.h.abs() >= a.h_max {
+    // The camera's own rules first; a field they flag is not compared with its limits too.
+    let own = camera.camera().state_problems(&a.state(), &a.limits());
+    let flagged = |name: &str| own.iter().any(|(field, _)| *field == name);
+    let (h_flagged, delta_flagged) = (flagged("h"), flagged("delta"));
+    for (name, message) in own {
+        p.push(f(name), message);
+    }
+    if !h_flagged && h_ok && a.h.is_finite() && a.h.abs() >= a.h_max {
         p.push(
             f("h"),
             format!("{} is outside its limits ({}, {})", a.h, -a.h_max, a.h_max),
         );
     }
-    if delta_ok && a.delta.is_finite() && !(a.delta_min..=a.delta_max).contains(&a.delta) {
+    if !delta_flagged
+        && delta_ok
+        && a.delta.is_finite()
+        && !(a.delta_min..=a.delta_max).contains(&a.delta)
+    {
         p.push(f("delta"), outside(a.delta, a.delta_min, a.delta_max));
     }
     if let Some(region) = region {

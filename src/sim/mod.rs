@@ -295,9 +295,11 @@ pub fn simulate_with(
     progress: &mut dyn FnMut(f64),
 ) -> Run {
     let mut start = swarm.clone();
-    if start.camera == crate::coverage::CameraMode::Downward {
-        start.agents.iter_mut().for_each(|a| a.state.h = 0.0);
-    }
+    let camera = start.camera();
+    start
+        .agents
+        .iter_mut()
+        .for_each(|a| a.state = camera.start_state(a.state));
     let mut run = match settings.mode {
         Mode::Flow => flow::integrate(&start, settings, accept, progress),
         Mode::Fixed | Mode::Monotone => stepping::step(&start, settings, accept, progress),
