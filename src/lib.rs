@@ -14,7 +14,7 @@
 //! | module | what it computes | paper |
 //! |---|---|---|
 //! | [`scenario`], [`scenario::ranges`] | scenario files (JSON/TOML), the density as a tagged enum, validation with one message per problem, the supported ranges | — |
-//! | [`coverage::camera`] | agent state and limits, sensing footprint a, b, q_c, guaranteed ellipse, boundary Jacobians | eqs. (2)–(6), (9), (23)–(27) |
+//! | [`coverage::camera`] | agent state and limits; the `Camera` trait (PTZ, downward); the footprint (eqs. 4–6, or the exact cone section) and guaranteed region (eq. 9, or the inscribed, truly guaranteed one) chosen by a `Model`; eq. (5)/(9)'s errors; boundary Jacobians | eqs. (2)–(6), (9), (23)–(27) |
 //! | [`coverage::quality`], [`coverage::density`], [`coverage::region`], [`coverage::swarm`] | quality f and its derivatives, density φ, Ω, the swarm | eqs. (12)–(13), (14) |
 //! | [`kernel`] | exact conic predicates: pair polynomials (the quartic resultant), certified roots, parameter order, sides, `orient2d`; the [`kernel::ConicKernel`] seam with the certified [`kernel::Kernel`] and the plain [`kernel::FloatKernel`] | — |
 //! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, in six named phases (curves, incidences, order, vertices, split, placement; one file each); the order around each vertex, and its invariants ([`arrangement::check`], with `Partition::check`) | — |

@@ -95,6 +95,14 @@ impl Shortfall {
             return None;
         }
         let (a, b) = (a.max(b), a.min(b));
+        if a == b {
+            // A circle: eq. (9) is its erosion (proofs/camera-model.md §3).
+            return Some(Shortfall {
+                cusps: false,
+                distance: 0.0,
+                area: 0.0,
+            });
+        }
         let (ga2, gb2) = ((a - r) * (a - r), (b - r) * (b - r));
         let cusps = r * a > b * b;
         if !cusps {
