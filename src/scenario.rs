@@ -22,7 +22,7 @@ mod text;
 mod validate;
 
 use crate::coverage::{
-    AgentLimits, AgentState, CameraMode, FootprintModel, GuaranteedModel, Model,
+    AgentLimits, AgentState, CameraMode, FootprintModel, GuaranteedModel, Model, STATE_NAMES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -92,71 +92,70 @@ enum GuaranteedModelDef {
     Inscribed,
 }
 
-/// One agent: its state X_i = (x, y, z, θ, h, δ), its limits and its uncertainty radius r.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+/// One agent: its state X_i = (x, y, z, θ, h, δ), its limits and its uncertainty radius r,
+/// written as twelve flat numbers named by [`AGENT_FIELDS`] (`text.rs` reads and writes them;
+/// unknown, duplicate and missing fields are errors naming the field).
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct AgentSpec {
-    /// Ground position, x.
-    pub x: f64,
-    /// Ground position, y.
-    pub y: f64,
-    /// Altitude z, in [z_min, z_max].
-    pub z: f64,
-    /// Pan θ (any value).
-    pub theta: f64,
-    /// Tilt h, |h| < h_max.
-    pub h: f64,
-    /// Half view angle δ, in [delta_min, delta_max].
-    pub delta: f64,
-    /// Positioning uncertainty radius r ≥ 0 (eq. 7).
-    pub r: f64,
-    /// Lowest altitude, > 0.
-    pub z_min: f64,
-    /// Highest altitude, ≥ z_min.
-    pub z_max: f64,
-    /// Tilt bound, 0 < h_max ≤ π/2 − delta_max.
-    pub h_max: f64,
-    /// Smallest half view angle, > 0.
-    pub delta_min: f64,
-    /// Largest half view angle, delta_min ≤ delta_max < π/2.
-    pub delta_max: f64,
+    /// The state: x, y (in Ω), z in [z_min, z_max], θ (any), |h| < h_max, δ in
+    /// [delta_min, delta_max].
+    pub state: AgentState,
+    /// The limits and r: 0 < z_min ≤ z_max, 0 < h_max ≤ π/2 − delta_max,
+    /// 0 < delta_min ≤ delta_max < π/2, r ≥ 0.
+    pub limits: AgentLimits,
 }
+
+/// The names of the limits and r in an agent's schema, after the state's [`STATE_NAMES`].
+pub const LIMIT_NAMES: [&str; 6] = ["r", "z_min", "z_max", "h_max", "delta_min", "delta_max"];
+
+/// An agent's twelve field names in schema order: the state's, then the limits'.
+pub const AGENT_FIELDS: [&str; 12] = {
+    let mut names = [""; 12];
+    let mut k = 0;
+    while k < 6 {
+        names[k] = STATE_NAMES[k];
+        names[k + 6] = LIMIT_NAMES[k];
+        k += 1;
+    }
+    names
+};
 
 impl AgentSpec {
     /// The state X_i.
     pub fn state(&self) -> AgentState {
-        AgentState {
-            x: self.x,
-            y: self.y,
-            z: self.z,
-            theta: self.theta,
-            h: self.h,
-            delta: self.delta,
-        }
+        self.state
     }
 
     /// The limits and r.
     pub fn limits(&self) -> AgentLimits {
-        AgentLimits {
-            z_min: self.z_min,
-            z_max: self.z_max,
-            h_max: self.h_max,
-            delta_min: self.delta_min,
-            delta_max: self.delta_max,
-            r: self.r,
-        }
+        self.limits
     }
 
     /// This agent with its state replaced by `s` (limits unchanged).
     pub fn with_state(self, s: &AgentState) -> Self {
+        AgentSpec { state: *s, ..self }
+    }
+
+    /// The twelve numbers in the order of [`AGENT_FIELDS`].
+    pub fn values(&self) -> [f64; 12] {
+        let (s, l) = (self.state.to_array(), &self.limits);
+        let limits = [l.r, l.z_min, l.z_max, l.h_max, l.delta_min, l.delta_max];
+        std::array::from_fn(|k| if k < 6 { s[k] } else { limits[k - 6] })
+    }
+
+    /// The agent from its twelve numbers in the order of [`AGENT_FIELDS`].
+    pub fn from_values(v: [f64; 12]) -> Self {
+        let [r, z_min, z_max, h_max, delta_min, delta_max] = std::array::from_fn(|k| v[k + 6]);
         AgentSpec {
-            x: s.x,
-            y: s.y,
-            z: s.z,
-            theta: s.theta,
-            h: s.h,
-            delta: s.delta,
-            ..self
+            state: AgentState::from_array(std::array::from_fn(|k| v[k])),
+            limits: AgentLimits {
+                z_min,
+                z_max,
+                h_max,
+                delta_min,
+                delta_max,
+                r,
+            },
         }
     }
 }
@@ -326,7 +325,7 @@ impl ScenarioFile {
             out.push((format!("simulation.{name}"), v));
         }
         for (i, a) in self.agents.iter().enumerate() {
-            for (name, v) in agent_fields(a) {
+            for (name, v) in AGENT_FIELDS.iter().zip(a.values()) {
                 out.push((format!("agents[{i}].{name}"), v));
             }
         }
@@ -341,22 +340,4 @@ impl ScenarioFile {
             .map(|(field, v)| Problem::new(field, format!("not a finite number ({v})")))
             .collect()
     }
-}
-
-/// An agent's twelve numbers with their names, in schema order.
-fn agent_fields(a: &AgentSpec) -> [(&'static str, f64); 12] {
-    [
-        ("x", a.x),
-        ("y", a.y),
-        ("z", a.z),
-        ("theta", a.theta),
-        ("h", a.h),
-        ("delta", a.delta),
-        ("r", a.r),
-        ("z_min", a.z_min),
-        ("z_max", a.z_max),
-        ("h_max", a.h_max),
-        ("delta_min", a.delta_min),
-        ("delta_max", a.delta_max),
-    ]
 }

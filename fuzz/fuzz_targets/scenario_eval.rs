@@ -9,7 +9,7 @@ mod common;
 use arbitrary::{Result, Unstructured};
 use libfuzzer_sys::fuzz_target;
 use ptzcov::cli::eval::{check_report, report_json};
-use ptzcov::coverage::CameraMode;
+use ptzcov::coverage::{AgentLimits, AgentState, CameraMode};
 use ptzcov::scenario::{AgentSpec, DensitySpec, ScenarioFile};
 use ptzcov::{Kernel, Partition};
 use std::f64::consts::PI;
@@ -35,20 +35,23 @@ fn agent(u: &mut Unstructured, centre: [f64; 2], radius: f64) -> Result<AgentSpe
     let delta_max = delta_min + within(u, 0.0, 0.6)?;
     let h_max = within(u, 0.01, (PI / 2.0 - delta_max).max(0.02))?;
     let (angle, dist) = (within(u, -PI, PI)?, within(u, 0.0, 0.7 * radius)?);
-    Ok(AgentSpec {
+    let state = AgentState {
         x: centre[0] + dist * angle.cos(),
         y: centre[1] + dist * angle.sin(),
         z: within(u, z_min, z_max)?,
         theta: within(u, -PI, PI)?,
         h: within(u, -h_max, h_max)? * 0.999,
         delta: within(u, delta_min, delta_max)?,
-        r: within(u, 0.0, 0.3)?,
+    };
+    let limits = AgentLimits {
         z_min,
         z_max,
         h_max,
         delta_min,
         delta_max,
-    })
+        r: within(u, 0.0, 0.3)?,
+    };
+    Ok(AgentSpec { state, limits })
 }
 
 fn structured(u: &mut Unstructured) -> Result<ScenarioFile> {

@@ -146,16 +146,16 @@ pub(super) fn model(file: &ScenarioFile, region: &Region) -> Vec<Problem> {
     let mut step_blamed = [false; 5];
     for (i, a) in file.agents.iter().enumerate() {
         let field = |name: &str| format!("agents[{i}].{name}");
-        let b = AgentBounds::new(a.z_max, a.h_max, a.delta_max);
+        let b = AgentBounds::new(a.limits.z_max, a.limits.h_max, a.limits.delta_max);
         if beyond(b.reach, REACH_MAX) {
-            let per_z = AgentBounds::new(1.0, a.h_max, a.delta_max).reach;
+            let per_z = AgentBounds::new(1.0, a.limits.h_max, a.limits.delta_max).reach;
             out.push(Problem::new(
                 field("z_max"),
                 format!(
                     "{:e} lets the footprint reach {:.2e} from q (at z = z_max, |h| → h_max, δ = \
                      delta_max); supported reach ≤ {REACH_MAX:e}, i.e. z_max ≤ {:.3e} with these \
                      angles",
-                    a.z_max,
+                    a.limits.z_max,
                     b.reach,
                     REACH_MAX / per_z
                 ),
@@ -177,9 +177,14 @@ pub(super) fn model(file: &ScenarioFile, region: &Region) -> Vec<Problem> {
         }
         // (state, gain index, width, the field to name)
         let widths = [
-            ("z", 1, a.z_max - a.z_min, "z_max"),
-            ("h", 3, a.h_max, "h_max"),
-            ("delta", 4, a.delta_max - a.delta_min, "delta_max"),
+            ("z", 1, a.limits.z_max - a.limits.z_min, "z_max"),
+            ("h", 3, a.limits.h_max, "h_max"),
+            (
+                "delta",
+                4,
+                a.limits.delta_max - a.limits.delta_min,
+                "delta_max",
+            ),
         ];
         let mut bounds = [flux; 5];
         let mut narrow = false;

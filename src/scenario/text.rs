@@ -2,10 +2,12 @@
 //! writing that parses back to an equal file; and a reader for `[x, y]` pairs.
 
 use super::{
-    DensityComponent, DensitySpec, GaussianMixtureSpec, Problem, ScenarioError, ScenarioFile,
+    AGENT_FIELDS, AgentSpec, DensityComponent, DensitySpec, GaussianMixtureSpec, Problem,
+    ScenarioError, ScenarioFile,
 };
-use serde::Deserialize;
-use serde::de::{self, Deserializer, IgnoredAny, SeqAccess, Visitor};
+use serde::de::{self, Deserializer, IgnoredAny, MapAccess, SeqAccess, Visitor};
+use serde::ser::{SerializeStruct, Serializer};
+use serde::{Deserialize, Serialize};
 use std::fmt;
 
 /// The serde path as the problem's field; the root (`.`) is the scenario itself.
@@ -161,5 +163,67 @@ impl TryFrom<DensityFields> for DensitySpec {
                 components: d.components.unwrap_or_default(),
             })),
         }
+    }
+}
+
+/// An agent is written as its twelve numbers, flat, in the order of [`AGENT_FIELDS`].
+impl Serialize for AgentSpec {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut out = serializer.serialize_struct("AgentSpec", AGENT_FIELDS.len())?;
+        for (name, v) in AGENT_FIELDS.iter().zip(self.values()) {
+            out.serialize_field(name, &v)?;
+        }
+        out.end()
+    }
+}
+
+/// The index in [`AGENT_FIELDS`] of a key; an unknown key is an error while reading the key, so
+/// its path names it (`agents[1].zmax`).
+struct AgentField(usize);
+
+impl<'de> Deserialize<'de> for AgentField {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Name;
+        impl Visitor<'_> for Name {
+            type Value = AgentField;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("field identifier")
+            }
+            fn visit_str<E: de::Error>(self, v: &str) -> Result<AgentField, E> {
+                match AGENT_FIELDS.iter().position(|f| *f == v) {
+                    Some(k) => Ok(AgentField(k)),
+                    None => Err(E::unknown_field(v, &AGENT_FIELDS)),
+                }
+            }
+        }
+        deserializer.deserialize_identifier(Name)
+    }
+}
+
+/// Every one of the twelve numbers exactly once, no other field.
+impl<'de> Deserialize<'de> for AgentSpec {
+    fn deserialize<D: Deserializer<'de>>(deserializer: D) -> Result<Self, D::Error> {
+        struct Fields;
+        impl<'de> Visitor<'de> for Fields {
+            type Value = AgentSpec;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("struct AgentSpec")
+            }
+            fn visit_map<M: MapAccess<'de>>(self, mut map: M) -> Result<AgentSpec, M::Error> {
+                let mut values = [None; 12];
+                while let Some(AgentField(k)) = map.next_key()? {
+                    if values[k].is_some() {
+                        return Err(de::Error::duplicate_field(AGENT_FIELDS[k]));
+                    }
+                    values[k] = Some(map.next_value::<f64>()?);
+                }
+                let mut out = [0.0; 12];
+                for (k, v) in values.into_iter().enumerate() {
+                    out[k] = v.ok_or_else(|| de::Error::missing_field(AGENT_FIELDS[k]))?;
+                }
+                Ok(AgentSpec::from_values(out))
+            }
+        }
+        deserializer.deserialize_struct("AgentSpec", &AGENT_FIELDS, Fields)
     }
 }

@@ -165,28 +165,33 @@ fn simulation(s: &SimulationSettings, problems: &mut Problems) {
 /// Limits first; then the state against the limits that are consistent; then q ∈ Ω.
 fn agent(i: usize, a: &AgentSpec, camera: CameraMode, region: Option<&Region>, p: &mut Problems) {
     let f = |name: &str| format!("agents[{i}].{name}");
-    let z_ok = ordered(p, &f, "z", a.z_min, a.z_max);
-    let delta_ordered = ordered(p, &f, "delta", a.delta_min, a.delta_max);
-    let acute = a.delta_max < FRAC_PI_2;
-    let delta_max_acute = p.rule(&f("delta_max"), a.delta_max, acute, "be < π/2 = 1.5708");
+    let z_ok = ordered(p, &f, "z", a.limits.z_min, a.limits.z_max);
+    let delta_ordered = ordered(p, &f, "delta", a.limits.delta_min, a.limits.delta_max);
+    let acute = a.limits.delta_max < FRAC_PI_2;
+    let delta_max_acute = p.rule(
+        &f("delta_max"),
+        a.limits.delta_max,
+        acute,
+        "be < π/2 = 1.5708",
+    );
     let delta_ok = delta_ordered && delta_max_acute;
-    let h_ok = if delta_max_acute && a.delta_max > 0.0 {
-        let bound = FRAC_PI_2 - a.delta_max;
+    let h_ok = if delta_max_acute && a.limits.delta_max > 0.0 {
+        let bound = FRAC_PI_2 - a.limits.delta_max;
         let rule = format!("0 < h_max ≤ π/2 − delta_max = {bound:.4}");
         p.rule(
             &f("h_max"),
-            a.h_max,
-            a.h_max > 0.0 && a.h_max <= bound,
+            a.limits.h_max,
+            a.limits.h_max > 0.0 && a.limits.h_max <= bound,
             &format!("satisfy {rule}"),
         )
     } else {
-        p.positive(&f("h_max"), a.h_max)
+        p.positive(&f("h_max"), a.limits.h_max)
     };
-    p.non_negative(&f("r"), a.r);
+    p.non_negative(&f("r"), a.limits.r);
 
     let outside = |v: f64, lo: f64, hi: f64| format!("{v} is outside its limits [{lo}, {hi}]");
-    if z_ok && a.z.is_finite() && !(a.z_min..=a.z_max).contains(&a.z) {
-        p.push(f("z"), outside(a.z, a.z_min, a.z_max));
+    if z_ok && a.state.z.is_finite() && !(a.limits.z_min..=a.limits.z_max).contains(&a.state.z) {
+        p.push(f("z"), outside(a.state.z, a.limits.z_min, a.limits.z_max));
     }
     // The camera's own rules first; a field they flag is not compared with its limits too.
     let own = camera.camera().state_problems(&a.state(), &a.limits());
@@ -195,22 +200,34 @@ fn agent(i: usize, a: &AgentSpec, camera: CameraMode, region: Option<&Region>, p
     for (name, message) in own {
         p.push(f(name), message);
     }
-    if !h_flagged && h_ok && a.h.is_finite() && a.h.abs() >= a.h_max {
+    if !h_flagged && h_ok && a.state.h.is_finite() && a.state.h.abs() >= a.limits.h_max {
         p.push(
             f("h"),
-            format!("{} is outside its limits ({}, {})", a.h, -a.h_max, a.h_max),
+            format!(
+                "{} is outside its limits ({}, {})",
+                a.state.h, -a.limits.h_max, a.limits.h_max
+            ),
         );
     }
     if !delta_flagged
         && delta_ok
-        && a.delta.is_finite()
-        && !(a.delta_min..=a.delta_max).contains(&a.delta)
+        && a.state.delta.is_finite()
+        && !(a.limits.delta_min..=a.limits.delta_max).contains(&a.state.delta)
     {
-        p.push(f("delta"), outside(a.delta, a.delta_min, a.delta_max));
+        p.push(
+            f("delta"),
+            outside(a.state.delta, a.limits.delta_min, a.limits.delta_max),
+        );
     }
     if let Some(region) = region {
-        if a.x.is_finite() && a.y.is_finite() && !region.contains([a.x, a.y]) {
-            let message = format!("ground position ({}, {}) lies outside the region", a.x, a.y);
+        if a.state.x.is_finite()
+            && a.state.y.is_finite()
+            && !region.contains([a.state.x, a.state.y])
+        {
+            let message = format!(
+                "ground position ({}, {}) lies outside the region",
+                a.state.x, a.state.y
+            );
             p.push(format!("agents[{i}]"), message);
         }
     }
