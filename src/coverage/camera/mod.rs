@@ -12,7 +12,7 @@ pub mod shortfall;
 
 pub use cameras::{Downward, Ptz};
 pub use footprint::{Footprint, FootprintJet, FootprintModel};
-pub use model::{BoundaryVelocity, GuaranteedModel, Model};
+pub use model::{BoundaryVelocity, GuaranteedAxes, GuaranteedModel, Model};
 
 use crate::kernel::Ellipse;
 

@@ -26,15 +26,30 @@ impl GuaranteedModel {
     }
 
     /// The semi-axes (along w, across w) of the region for footprint semi-axes (a, b) and
-    /// radius r, with ∂(a′, b′)/∂(a, b) (`None`: the identity); `None` when the inscribed region
-    /// is empty. The paper's axes a − r, b − r may be ≤ 0 (empty region; the gradient's
-    /// appearing segment uses them at 0).
-    pub fn axes(&self, a: f64, b: f64, r: f64) -> Option<([f64; 2], Option<[[f64; 2]; 2]>)> {
+    /// radius r, with their Jacobian; `None` when the inscribed region is empty. The paper's
+    /// axes a − r, b − r may be ≤ 0 (empty region; the gradient's appearing segment uses them
+    /// at 0).
+    pub fn axes(&self, a: f64, b: f64, r: f64) -> Option<GuaranteedAxes> {
         match self {
-            GuaranteedModel::Paper => Some(([a - r, b - r], None)),
-            GuaranteedModel::Inscribed => inscribed(a, b, r).map(|e| (e.axes, Some(e.jacobian))),
+            GuaranteedModel::Paper => Some(GuaranteedAxes {
+                axes: [a - r, b - r],
+                jacobian: None,
+            }),
+            GuaranteedModel::Inscribed => inscribed(a, b, r).map(|e| GuaranteedAxes {
+                axes: e.axes,
+                jacobian: Some(e.jacobian),
+            }),
         }
     }
+}
+
+/// A guaranteed region's semi-axes (a′, b′) with ∂(a′, b′)/∂(a, b).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GuaranteedAxes {
+    /// (a′, b′), along w and across w.
+    pub axes: [f64; 2],
+    /// Row-major ∂(a′, b′)/∂(a, b); `None`: the identity (eq. 9).
+    pub jacobian: Option<[[f64; 2]; 2]>,
 }
 
 /// A footprint model and a guaranteed-region model; the default is the paper's pair.
@@ -75,14 +90,13 @@ impl Model {
     /// The guaranteed semi-axes of `s` with radius r; `None` (or an axis ≤ 0) when empty.
     pub fn guaranteed_axes(&self, s: &AgentState, r: f64) -> Option<[f64; 2]> {
         let f = self.footprint(s);
-        self.guaranteed.axes(f.a, f.b, r).map(|(axes, _)| axes)
+        self.guaranteed.axes(f.a, f.b, r).map(|g| g.axes)
     }
 
     /// The guaranteed region of `s` with radius r as the kernel's ellipse; `None` when empty.
     pub fn guaranteed_ellipse(&self, s: &AgentState, r: f64) -> Option<Ellipse> {
         let f = self.footprint(s);
-        let (axes, _) = self.guaranteed.axes(f.a, f.b, r)?;
-        f.ellipse_with_axes(axes)
+        f.ellipse_with_axes(self.guaranteed.axes(f.a, f.b, r)?.axes)
     }
 }
 
@@ -111,7 +125,11 @@ impl BoundaryVelocity {
     /// (zero for an empty inscribed region).
     pub fn with_model(s: &AgentState, r: f64, model: &Model) -> Self {
         let j = model.footprint.jet(s);
-        let Some(([ga, gb], jac)) = model.guaranteed.axes(j.a, j.b, r) else {
+        let Some(GuaranteedAxes {
+            axes: [ga, gb],
+            jacobian: jac,
+        }) = model.guaranteed.axes(j.a, j.b, r)
+        else {
             return BoundaryVelocity {
                 offset: [[0.0; 2]; 6],
                 matrix: [[[0.0; 2]; 2]; 6],
