@@ -399,3 +399,19 @@ fn eval_reports_the_model_error() {
         assert_eq!(g[0].as_f64().unwrap(), f.a - s.agents[i].limits.r);
     }
 }
+
+/// `check-gradient --json` through the command line passes on a case study under the exact
+/// footprint and the inscribed region.
+#[test]
+fn check_gradient_command_passes_with_the_exact_inscribed_model() {
+    let model = json!({"footprint": "exact", "guaranteed": "inscribed"});
+    let path = with_model("case_study_II.json", model, "cli");
+    let report: Value = serde_json::from_str(&success(&[
+        "check-gradient",
+        path.to_str().unwrap(),
+        "--json",
+    ]))
+    .unwrap();
+    assert_eq!(report["failures"], json!(0), "{report}");
+    assert!(report["max_relative_error"].as_f64().unwrap() <= 1e-6);
+}
