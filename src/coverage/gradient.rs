@@ -11,7 +11,8 @@ use super::partition::Partition;
 use super::quadrature::{self, ArcPath, Factor, Path};
 use super::swarm::Swarm;
 use crate::arrangement::Placement;
-use crate::kernel::{ConicKernel, Curve, Ellipse, Kernel, Side};
+use crate::arrangement::candidates::overlap;
+use crate::kernel::{ConicKernel, Curve, Ellipse, EllipseRelation, Kernel, Side};
 
 /// ∂H/∂X_i for one agent, in the order `[x, y, z, θ, h, δ]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -568,9 +569,41 @@ pub fn neighbors(p: &Partition) -> Vec<Vec<usize>> {
             }
         }
     }
+    hidden_neighbors(p, &mut out);
     for o in out.iter_mut() {
         o.sort_unstable();
         o.dedup();
     }
     out
+}
+
+/// The neighbours of the hidden agents ([`Partition::hidden`]), not in the arrangement: every
+/// other region it has a common point with or is nested with (the kernel's relation is not
+/// `Disjoint`), as the full arrangement's contacts and containment sets would say.
+fn hidden_neighbors(p: &Partition, out: &mut [Vec<usize>]) {
+    if p.hidden.is_empty() {
+        return;
+    }
+    let kernel = Kernel::new();
+    let arr = &p.arrangement;
+    let kept = (arr.curves.iter()).filter_map(|c| match c.curve {
+        Curve::Ellipse(e) => Some((e, &c.owners[..])),
+        Curve::Segment(_) => None,
+    });
+    let hidden = p.hidden.iter().map(|(i, e)| (*e, std::slice::from_ref(i)));
+    let all: Vec<(Ellipse, &[usize])> = kept.chain(hidden).collect();
+    for (h, eh) in &p.hidden {
+        let bh = eh.bbox();
+        for (e, owners) in &all {
+            if owners.contains(h) || !overlap(&bh, &e.bbox()) {
+                continue;
+            }
+            if kernel.intersect_ellipses(eh, e).relation != EllipseRelation::Disjoint {
+                for &j in *owners {
+                    out[*h].push(j);
+                    out[j].push(*h);
+                }
+            }
+        }
+    }
 }

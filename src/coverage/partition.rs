@@ -38,6 +38,18 @@ pub struct CommonRegion {
     pub quality: f64,
 }
 
+/// How a partition is built; both give the same labels, areas, masses, pieces, common regions
+/// and gradient (proofs/partition.md, tests/visible.rs).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum PartitionMethod {
+    /// The arrangement of every guaranteed ellipse and ∂Ω: the oracle.
+    Full,
+    /// The arrangement of the regions not hidden by strictly better ones
+    /// ([`Partition::hidden`]): its cost follows the regions that show, not all crossings.
+    #[default]
+    Visible,
+}
+
 /// The partition of Ω for one swarm configuration.
 #[derive(Debug, Clone)]
 pub struct Partition {
@@ -70,6 +82,10 @@ pub struct Partition {
     pub(crate) counters: Counters,
     /// Ω's first vertex (local): the point the neutral region's area is taken about.
     anchor: [f64; 2],
+    /// How it was built.
+    method: PartitionMethod,
+    /// The agents whose region is hidden, increasing, with their guaranteed ellipses (local).
+    pub(crate) hidden: Vec<(usize, Ellipse)>,
 }
 
 impl Partition {
@@ -137,6 +153,19 @@ impl Partition {
     /// The kernel's counters for building this partition.
     pub fn counters(&self) -> Counters {
         self.counters
+    }
+
+    /// How it was built.
+    pub fn method(&self) -> PartitionMethod {
+        self.method
+    }
+
+    /// The agents whose non-empty guaranteed region lies in the closure of the union of
+    /// strictly better ones, increasing ([`PartitionMethod::Visible`]; empty on the full path):
+    /// they are not in the arrangement (`curve_of_agent` is `None`), and their cells, common
+    /// regions, masses and gradients are zero, as on the full path.
+    pub fn hidden(&self) -> impl Iterator<Item = usize> + '_ {
+        self.hidden.iter().map(|&(i, _)| i)
     }
 }
 
@@ -294,6 +323,15 @@ impl Partition {
     /// assert!((p.cell_area()[0] - std::f64::consts::PI * r * r).abs() < 1e-12);
     /// ```
     pub fn new<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Partition {
+        Partition::with_method(swarm, kernel, PartitionMethod::default())
+    }
+
+    /// [`Partition::new`] by the given method.
+    pub fn with_method<K: ConicKernel + ?Sized>(
+        swarm: &Swarm,
+        kernel: &K,
+        method: PartitionMethod,
+    ) -> Partition {
         let (frame, region) = swarm.frame();
         let input = Input {
             frame,
@@ -302,7 +340,7 @@ impl Partition {
             quality: (0..swarm.agents.len()).map(|i| swarm.quality(i)).collect(),
             density: &*swarm.density,
         };
-        Partition::assemble(input, kernel)
+        Partition::assemble(input, kernel, method)
     }
 
     /// The partition of `region` by the guaranteed ellipses `ellipses` (`None`: empty) with
@@ -314,6 +352,19 @@ impl Partition {
         density: &dyn Density,
         kernel: &K,
     ) -> Partition {
+        let method = PartitionMethod::default();
+        Partition::build_with(region, ellipses, quality, density, kernel, method)
+    }
+
+    /// [`Partition::build`] by the given method.
+    pub fn build_with<K: ConicKernel + ?Sized>(
+        region: &Region,
+        ellipses: &[Option<Ellipse>],
+        quality: Vec<f64>,
+        density: &dyn Density,
+        kernel: &K,
+        method: PartitionMethod,
+    ) -> Partition {
         let frame = Frame::identity();
         let input = Input {
             frame,
@@ -322,16 +373,32 @@ impl Partition {
             quality,
             density,
         };
-        Partition::assemble(input, kernel)
+        Partition::assemble(input, kernel, method)
     }
 
-    /// Builds the partition in three steps: the arrangement of the ellipses and ∂Ω, the labels
-    /// of every sub-arc's sides (eqs. 14–16), the areas and masses by Green's theorem. In debug
-    /// builds with a certified kernel, its invariants are checked ([`Partition::check`]).
-    fn assemble<K: ConicKernel + ?Sized>(input: Input, kernel: &K) -> Partition {
+    /// Builds the partition in three steps: the arrangement of the ellipses (the hidden ones
+    /// left out on the visible path) and ∂Ω, the labels of every sub-arc's sides (eqs. 14–16),
+    /// the areas and masses by Green's theorem. In debug builds with a certified kernel, its
+    /// invariants are checked ([`Partition::check`]).
+    fn assemble<K: ConicKernel + ?Sized>(
+        input: Input,
+        kernel: &K,
+        method: PartitionMethod,
+    ) -> Partition {
         let before = kernel.counters();
+        let hidden = match method {
+            PartitionMethod::Full => vec![false; input.ellipses.len()],
+            PartitionMethod::Visible => {
+                super::hidden::hidden(kernel, input.ellipses, &input.quality)
+            }
+        };
         let owned: Vec<_> = (input.ellipses.iter().enumerate())
+            .filter(|&(i, _)| !hidden[i])
             .filter_map(|(i, e)| e.map(|e| (e, i)))
+            .collect();
+        let hidden = (input.ellipses.iter().enumerate())
+            .filter(|&(i, _)| hidden[i])
+            .filter_map(|(i, e)| e.map(|e| (i, e)))
             .collect();
         let edges = input.region.edges();
         let arrangement = Arrangement::build_unchecked(kernel, &owned, Some(&edges));
@@ -356,6 +423,8 @@ impl Partition {
             common_mass: Vec::new(),
             counters: Counters::default(),
             anchor: input.region.vertices()[0],
+            method,
+            hidden,
         };
         p.measure_areas();
         p.measure_masses(input.density);
@@ -531,10 +600,12 @@ impl Partition {
     }
 
     /// Whether the interiors of two guaranteed regions overlap: some sub-arc lies strictly inside
-    /// another region, or two agents share one footprint. Tangent regions do not overlap.
+    /// another region, or two agents share one footprint. Tangent regions do not overlap; a
+    /// hidden region overlaps the better ones that hide it.
     pub fn regions_overlap(&self) -> bool {
         let arr = &self.arrangement;
-        arr.curves.iter().any(|c| c.owners.len() > 1)
+        !self.hidden.is_empty()
+            || arr.curves.iter().any(|c| c.owners.len() > 1)
             || (0..arr.edges.len()).any(|e| {
                 arr.curves[arr.edges[e].curve].region_edge.is_none() && !arr.inside(e).is_empty()
             })

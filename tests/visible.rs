@@ -1,0 +1,223 @@
+//! The output-sensitive partition ([`PartitionMethod::Visible`]) against the full arrangement
+//! ([`PartitionMethod::Full`], the oracle): H, cell/common/neutral areas and masses, cell pieces,
+//! common regions, gradients (both one-sided derivatives), neighbours and the overlap/inside
+//! flags agree on launched (dense) and sparse swarms, with ties, duplicates, nesting and
+//! tangency (proofs/partition.md §"The output-sensitive partition").
+//!
+//! A few cases run by default; the heavy run is
+//! `cargo test --release --test visible -- --ignored`.
+
+mod common;
+
+use common::{near_tangent_swarm, paper_limits, paper_region, random_swarm};
+use ptzcov::coverage::{
+    Agent, AgentState, CameraMode, GaussianBump, GaussianMixture, Partition, PartitionMethod,
+    Swarm, gradient, neighbors,
+};
+use ptzcov::kernel::Kernel;
+use ptzcov::workload::Rng;
+use std::f64::consts::PI;
+use std::sync::Arc;
+
+/// `n` agents launched from one spot: ground positions within 0.15 of a point of Ω,
+/// z ∈ [0.8, 1.6], δ ∈ [20°, 34°], r = 0.05, a small tilt. Each agent's upper limits of z and δ
+/// are drawn too, so quality is not tied to footprint size and small swarms already hide some
+/// regions under better ones.
+fn launched(seed: u64, n: usize) -> Swarm {
+    let mut rng = Rng::new(seed);
+    let deg = PI / 180.0;
+    let agents = (0..n)
+        .map(|_| {
+            let mut limits = paper_limits(0.05);
+            limits.z_max = rng.range(1.7, 4.0);
+            limits.delta_max = rng.range(35.0 * deg, 70.0 * deg);
+            let (d, a) = (0.15 * rng.next_f64().sqrt(), rng.range(-PI, PI));
+            let state = AgentState {
+                x: 1.4 + d * a.cos(),
+                y: 1.1 + d * a.sin(),
+                z: rng.range(0.8, 1.6),
+                theta: rng.range(-PI, PI),
+                h: rng.range(-0.3, 0.3),
+                delta: rng.range(20.0 * deg, 34.0 * deg),
+            };
+            Agent { state, limits }
+        })
+        .collect();
+    Swarm::new(paper_region(), agents, CameraMode::Ptz)
+}
+
+/// `s` with some agents' (z, h, δ) copied from others (equal qualities, different regions) and
+/// some agents duplicated outright (identical regions).
+fn with_ties_and_duplicates(mut s: Swarm, seed: u64) -> Swarm {
+    let mut rng = Rng::new(seed);
+    let n = s.agents.len();
+    for _ in 0..n / 3 + 1 {
+        let (a, b) = (
+            (rng.next_f64() * n as f64) as usize,
+            (rng.next_f64() * n as f64) as usize,
+        );
+        let from = s.agents[a].state;
+        let to = &mut s.agents[b].state;
+        (to.z, to.h, to.delta) = (from.z, from.h, from.delta);
+    }
+    for _ in 0..n / 5 + 1 {
+        let a = (rng.next_f64() * n as f64) as usize;
+        s.agents.push(s.agents[a]);
+    }
+    s
+}
+
+fn mixture() -> Arc<GaussianMixture> {
+    Arc::new(GaussianMixture {
+        base: 0.2,
+        bumps: vec![GaussianBump {
+            weight: 1.5,
+            mean: [1.3, 1.0],
+            sigma: [0.4, 0.3],
+        }],
+    })
+}
+
+fn close(what: &str, a: f64, b: f64) {
+    assert!(
+        (a - b).abs() <= 1e-12 * (1.0 + a.abs().max(b.abs())),
+        "{what}: visible {a} vs full {b}"
+    );
+}
+
+/// Asserts the two methods agree on `s`; returns how many agents the visible path hid.
+fn agree(s: &Swarm) -> usize {
+    let k = Kernel::new();
+    let v = Partition::with_method(s, &k, PartitionMethod::Visible);
+    let f = Partition::with_method(s, &k, PartitionMethod::Full);
+    assert_eq!(
+        (v.method(), f.method()),
+        (PartitionMethod::Visible, PartitionMethod::Full)
+    );
+    assert_eq!(f.hidden().count(), 0);
+    v.check(&k).expect("the visible partition's invariants");
+    close("H", v.objective(), f.objective());
+    close("neutral area", v.neutral_area(), f.neutral_area());
+    assert_eq!(v.common(), f.common(), "common regions");
+    for (what, a, b) in [
+        ("cell area", v.cell_area(), f.cell_area()),
+        ("cell mass", v.cell_mass(), f.cell_mass()),
+        ("common area", v.common_area(), f.common_area()),
+        ("common mass", v.common_mass(), f.common_mass()),
+    ] {
+        assert_eq!(a.len(), b.len(), "{what}");
+        for (x, y) in a.iter().zip(b) {
+            close(what, *x, *y);
+        }
+    }
+    let pieces = |p: &Partition| p.cell_pieces(&p.loops(&k));
+    assert_eq!(pieces(&v), pieces(&f), "cell pieces");
+    for (i, (gv, gf)) in gradient(&v, s).iter().zip(gradient(&f, s)).enumerate() {
+        for (a, b) in [
+            (gv.right, gf.right),
+            (gv.left, gf.left),
+            (gv.value, gf.value),
+        ] {
+            for c in 0..6 {
+                close(&format!("gradient of agent {i}, state {c}"), a[c], b[c]);
+            }
+        }
+    }
+    assert_eq!(neighbors(&v), neighbors(&f), "neighbours");
+    assert_eq!(v.regions_overlap(), f.regions_overlap(), "overlap");
+    assert_eq!(v.regions_inside(), f.regions_inside(), "inside");
+    for h in v.hidden() {
+        assert!(v.curve_of_agent()[h].is_none() && f.curve_of_agent()[h].is_some());
+        assert_eq!(f.cell_area()[h], 0.0, "a hidden agent has no cell");
+    }
+    v.hidden().count()
+}
+
+#[test]
+fn visible_partition_equals_the_full_one_on_launched_swarms() {
+    let hidden: usize = [(1, 12), (2, 25), (3, 40)]
+        .iter()
+        .map(|&(seed, n)| agree(&launched(seed, n)))
+        .sum();
+    // The rule must have something to do here, or the test shows nothing.
+    assert!(hidden >= 10, "only {hidden} agents hidden");
+}
+
+#[test]
+fn visible_partition_equals_the_full_one_on_sparse_swarms_and_a_density() {
+    for seed in 0..4 {
+        agree(&random_swarm(100 + seed, 8));
+    }
+    let mut s = launched(9, 15);
+    s.density = mixture();
+    agree(&s);
+}
+
+#[test]
+fn visible_partition_equals_the_full_one_with_ties_and_duplicates() {
+    let mut hidden = 0;
+    for seed in 0..3 {
+        hidden += agree(&with_ties_and_duplicates(launched(20 + seed, 12), seed));
+        agree(&with_ties_and_duplicates(random_swarm(30 + seed, 6), seed));
+    }
+    assert!(hidden >= 3, "only {hidden} agents hidden");
+}
+
+#[test]
+fn visible_partition_equals_the_full_one_when_nested_or_tangent() {
+    for (seed, gap) in [(1, 0.0), (2, -0.05), (3, 1e-9)] {
+        agree(&near_tangent_swarm(seed, gap, 3));
+    }
+    // One region inside a better one (nested, then internally tangent): hidden.
+    for inset in [0.2, 0.01] {
+        let limits = paper_limits(0.05);
+        let big = AgentState {
+            x: 1.4,
+            y: 1.1,
+            z: 0.7,
+            theta: 0.0,
+            h: 0.0,
+            delta: 0.5,
+        };
+        let rb = big.z * big.delta.tan() - limits.r;
+        let small = AgentState {
+            z: 0.9,
+            delta: 0.3,
+            ..big
+        };
+        let rs = small.z * small.delta.tan() - limits.r;
+        let small = AgentState {
+            x: big.x + (rb - rs - inset),
+            ..small
+        };
+        // A low ceiling makes the small agent's quality the worse.
+        let low = ptzcov::coverage::AgentLimits {
+            z_max: 1.0,
+            ..limits
+        };
+        let agents = vec![
+            Agent { state: big, limits },
+            Agent {
+                state: small,
+                limits: low,
+            },
+        ];
+        let s = Swarm::new(paper_region(), agents, CameraMode::Ptz);
+        assert!(s.quality(0) > s.quality(1));
+        assert_eq!(agree(&s), 1, "inset {inset}");
+    }
+}
+
+/// The heavy run: `cargo test --release --test visible -- --ignored`.
+#[test]
+#[ignore]
+fn visible_partition_equals_the_full_one_heavy() {
+    for seed in 0..20 {
+        agree(&launched(1000 + seed, 30 + 10 * seed as usize));
+        agree(&with_ties_and_duplicates(launched(2000 + seed, 40), seed));
+        agree(&random_swarm(3000 + seed, 20));
+        let mut s = random_swarm(4000 + seed, 12);
+        s.density = mixture();
+        agree(&s);
+    }
+}
