@@ -12,7 +12,9 @@ use super::quadrature::{self, ArcPath, Factor, Path};
 use super::swarm::Swarm;
 use crate::arrangement::Placement;
 use crate::arrangement::candidates::overlap;
-use crate::kernel::{ConicKernel, Curve, Ellipse, EllipseRelation, Kernel, Side};
+use crate::kernel::{
+    ConicKernel, Curve, Ellipse, EllipseRelation, Kernel, Sample, SamplePoint, Side,
+};
 
 /// ∂H/∂X_i for one agent, in the order `[x, y, z, θ, h, δ]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -592,13 +594,29 @@ fn hidden_neighbors(p: &Partition, out: &mut [Vec<usize>]) {
     });
     let hidden = p.hidden.iter().map(|(i, e)| (*e, std::slice::from_ref(i)));
     let all: Vec<(Ellipse, &[usize])> = kept.chain(hidden).collect();
+    // A few exact points of each boundary first: one inside or on the other region settles
+    // most pairs of a crowded swarm without intersecting the curves.
+    let points = |e: &Ellipse| {
+        let at = [
+            Sample::Key(0.0),
+            Sample::Key(1.0),
+            Sample::Key(-1.0),
+            Sample::Infinity,
+        ];
+        at.map(|a| kernel.sample_point(&Curve::Ellipse(*e), &a))
+    };
+    let meets = |a: &Ellipse, pa: &[SamplePoint; 4], b: &Ellipse| {
+        pa.iter()
+            .any(|q| kernel.side_at(q, &Curve::Ellipse(*b)) != Side::Outside)
+            || kernel.intersect_ellipses(a, b).relation != EllipseRelation::Disjoint
+    };
     for (h, eh) in &p.hidden {
-        let bh = eh.bbox();
+        let (bh, ph) = (eh.bbox(), points(eh));
         for (e, owners) in &all {
             if owners.contains(h) || !overlap(&bh, &e.bbox()) {
                 continue;
             }
-            if kernel.intersect_ellipses(eh, e).relation != EllipseRelation::Disjoint {
+            if meets(eh, &ph, e) {
                 for &j in *owners {
                     out[*h].push(j);
                     out[j].push(*h);

@@ -23,7 +23,7 @@ pub use density::{Density, GaussianBump, GaussianMixture, Uniform};
 pub use frame::{Frame, FrameDensity, Shifted};
 pub use gradient::{AgentGradient, gradient, neighbors};
 pub use loops::Loop;
-pub use partition::{CommonRegion, Label, Partition, PartitionMethod};
+pub use partition::{CROWDED, CommonRegion, Label, Partition, PartitionMethod};
 pub use quality::{PaperQuality, QualityFunction};
 pub use region::{Region, RegionError};
 pub use swarm::{Agent, Swarm};

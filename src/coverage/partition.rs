@@ -38,7 +38,7 @@ pub struct CommonRegion {
     pub quality: f64,
 }
 
-/// How a partition is built; both give the same labels, areas, masses, pieces, common regions
+/// How a partition is built; all give the same labels, areas, masses, pieces, common regions
 /// and gradient (proofs/partition.md, tests/visible.rs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 pub enum PartitionMethod {
@@ -46,8 +46,34 @@ pub enum PartitionMethod {
     Full,
     /// The arrangement of the regions not hidden by strictly better ones
     /// ([`Partition::hidden`]): its cost follows the regions that show, not all crossings.
-    #[default]
     Visible,
+    /// `Visible` when the regions are crowded (their bounding boxes cover their common box
+    /// [`CROWDED`] times over or more), else `Full`: looking for hidden regions costs about one
+    /// more kernel call per overlapping pair, repaid only where many regions hide.
+    #[default]
+    Auto,
+}
+
+/// The mean cover of the regions' common bounding box by their own boxes from which
+/// [`PartitionMethod::Auto`] looks for hidden regions.
+pub const CROWDED: f64 = 6.0;
+
+impl PartitionMethod {
+    /// The method used for `ellipses`: `Auto` resolved to `Visible` or `Full`.
+    fn resolve(self, ellipses: &[Option<Ellipse>]) -> PartitionMethod {
+        if self != PartitionMethod::Auto {
+            return self;
+        }
+        let boxes: Vec<_> = ellipses.iter().flatten().map(|e| e.bbox()).collect();
+        let span = crate::arrangement::candidates::enclosing(boxes.iter().copied());
+        let area = |b: &[f64; 4]| (b[2] - b[0]) * (b[3] - b[1]);
+        let cover: f64 = boxes.iter().map(area).sum();
+        if boxes.len() > 1 && cover >= CROWDED * area(&span) {
+            PartitionMethod::Visible
+        } else {
+            PartitionMethod::Full
+        }
+    }
 }
 
 /// The partition of Ω for one swarm configuration.
@@ -155,7 +181,7 @@ impl Partition {
         self.counters
     }
 
-    /// How it was built.
+    /// How it was built (`Full` or `Visible`).
     pub fn method(&self) -> PartitionMethod {
         self.method
     }
@@ -386,11 +412,12 @@ impl Partition {
         method: PartitionMethod,
     ) -> Partition {
         let before = kernel.counters();
+        let method = method.resolve(input.ellipses);
         let hidden = match method {
-            PartitionMethod::Full => vec![false; input.ellipses.len()],
             PartitionMethod::Visible => {
                 super::hidden::hidden(kernel, input.ellipses, &input.quality)
             }
+            _ => vec![false; input.ellipses.len()],
         };
         let owned: Vec<_> = (input.ellipses.iter().enumerate())
             .filter(|&(i, _)| !hidden[i])
