@@ -86,3 +86,84 @@ pub fn random_swarm(n: usize, seed: u64) -> Swarm {
         .collect();
     Swarm::new(region, agents, CameraMode::Ptz)
 }
+
+/// The octagon Ω of the paper's case studies (data/region.json), counter-clockwise.
+pub const OCTAGON: [[f64; 2]; 8] = [
+    [0.0, 0.0],
+    [2.125, 0.0],
+    [2.9325, 1.5],
+    [2.975, 1.6],
+    [2.9325, 1.7],
+    [2.295, 2.1],
+    [0.85, 2.3],
+    [0.17, 1.2],
+];
+
+/// The launch point of [`launched_swarm`]: well inside [`OCTAGON`], so every agent within
+/// [`LAUNCH_RADIUS`] of it starts in Ω.
+pub const LAUNCH_POINT: [f64; 2] = [1.2, 1.0];
+
+/// How far from [`LAUNCH_POINT`] the launched agents stand.
+pub const LAUNCH_RADIUS: f64 = 0.15;
+
+/// The limits of a launched agent: case study II's (z ∈ [0.3, 1.8], h_max = 50°,
+/// δ ∈ [15°, 35°]) with r = 0.05.
+pub fn launch_limits() -> AgentLimits {
+    let deg = PI / 180.0;
+    AgentLimits {
+        z_min: 0.3,
+        z_max: 1.8,
+        h_max: 50.0 * deg,
+        delta_min: 15.0 * deg,
+        delta_max: 35.0 * deg,
+        r: 0.05,
+    }
+}
+
+/// `n` agents launched from one spot: ground positions uniform in the disc of radius
+/// [`LAUNCH_RADIUS`] about [`LAUNCH_POINT`], z ∈ [0.8, 1.6], δ ∈ [20°, 34°], pan θ ∈ [−π, π),
+/// tilt h ∈ [−0.2, 0.2] for PTZ cameras (0 for downward ones), the limits of
+/// [`launch_limits`], in [`OCTAGON`]. Nearly every guaranteed region meets every other. The
+/// same `(n, seed, camera)` gives the same agents; the first `m` agents of a swarm do not
+/// depend on `n`.
+///
+/// ```
+/// use ptzcov::coverage::CameraMode;
+/// let s = ptzcov::workload::launched_swarm(50, 1, CameraMode::Ptz);
+/// assert_eq!(s.agents.len(), 50);
+/// assert_eq!(s.agents[7].state, ptzcov::workload::launched_swarm(9, 1, CameraMode::Ptz).agents[7].state);
+/// ```
+pub fn launched_swarm(n: usize, seed: u64, camera: CameraMode) -> Swarm {
+    let region = Region::new(OCTAGON.to_vec()).expect("the octagon is convex");
+    let limits = launch_limits();
+    let agents = launched_states(n, seed, camera)
+        .into_iter()
+        .map(|state| Agent { state, limits })
+        .collect();
+    Swarm::new(region, agents, camera)
+}
+
+/// The states of [`launched_swarm`].
+pub fn launched_states(n: usize, seed: u64, camera: CameraMode) -> Vec<AgentState> {
+    let mut rng = Rng::new(seed);
+    let deg = PI / 180.0;
+    (0..n)
+        .map(|_| {
+            // √u: uniform over the disc's area.
+            let (rho, angle) = (LAUNCH_RADIUS * rng.next_f64().sqrt(), rng.range(-PI, PI));
+            let (z, delta) = (rng.range(0.8, 1.6), rng.range(20.0 * deg, 34.0 * deg));
+            let (theta, h) = (rng.range(-PI, PI), rng.range(-0.2, 0.2));
+            AgentState {
+                x: LAUNCH_POINT[0] + rho * angle.cos(),
+                y: LAUNCH_POINT[1] + rho * angle.sin(),
+                z,
+                theta,
+                h: match camera {
+                    CameraMode::Ptz => h,
+                    CameraMode::Downward => 0.0,
+                },
+                delta,
+            }
+        })
+        .collect()
+}

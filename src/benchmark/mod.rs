@@ -5,6 +5,7 @@
 
 pub mod fixtures;
 pub mod kernels;
+pub mod launched;
 
 use crate::arrangement::Arrangement;
 use crate::arrangement::candidates::overlapping_pairs;
@@ -14,6 +15,7 @@ use crate::coverage::{Partition, Swarm, gradient};
 use crate::kernel::{ConicKernel, Ellipse, FloatKernel, Kernel, Predicate};
 use crate::workload::{random_ellipses, random_swarm};
 use kernels::KernelReport;
+use launched::{ArrangementBytes, LaunchedTiming};
 use serde::Serialize;
 use std::hint::black_box;
 use std::time::Instant;
@@ -72,6 +74,11 @@ pub struct Report {
     pub kernels: Vec<KernelReport>,
     /// The certified step against the plain one: the case studies, then n = 100 and 1000.
     pub certified_step: Vec<CertifiedTiming>,
+    /// Swarms launched from one spot, n = 100, 1000, 5000, each measured in a child process
+    /// ([`launched::measure_all`]; empty until the caller adds them).
+    pub launched: Vec<LaunchedTiming>,
+    /// The full arrangement's records per vertex and per sub-arc (launched swarm of 100).
+    pub arrangement_bytes: ArrangementBytes,
 }
 
 /// The median of `reps` timings of `f` (at least one run, and at least `min_seconds` in all).
@@ -227,5 +234,7 @@ pub fn quick(case_studies: &[(String, Swarm)]) -> Result<Report, String> {
         exact_fallback_fraction,
         kernels,
         certified_step: certified_steps(case_studies),
+        launched: Vec::new(),
+        arrangement_bytes: ArrangementBytes::measure(),
     })
 }

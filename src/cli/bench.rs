@@ -2,7 +2,7 @@
 //! and the paper's polygon-clipping method, for scripts (`--json`) or as a table.
 
 use super::Failure;
-use crate::benchmark::{Report, quick};
+use crate::benchmark::{Report, launched, quick};
 use clap::Args;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -16,6 +16,10 @@ pub struct BenchArgs {
     /// Folder holding case_study_I.json and case_study_II.json [default: the crate's data/]
     #[arg(long, value_name = "DIR")]
     pub data: Option<PathBuf>,
+    /// Measure only a launched swarm of N agents in this process and print it as JSON (what
+    /// `bench` runs in a child process per size, so that each peak memory is its own).
+    #[arg(long, value_name = "N", hide = true)]
+    pub launched_one: Option<usize>,
 }
 
 fn table(r: &Report) -> String {
@@ -82,11 +86,41 @@ fn table(r: &Report) -> String {
             c.seconds / c.plain_seconds
         );
     }
+    let _ = writeln!(
+        t,
+        "{:<22} {:>8} {:>12} {:>12} {:>12} {:>14}",
+        "launched", "n", "step (s)", "eval (s)", "peak (MB)", "full arr. (s)"
+    );
+    for l in &r.launched {
+        let full = l
+            .full_arrangement_seconds
+            .map_or("too large".to_string(), |s| format!("{s:.6}"));
+        let _ = writeln!(
+            t,
+            "{:<22} {:>8} {:>12.6} {:>12.6} {:>12.1} {:>14}",
+            "",
+            l.n,
+            l.step_seconds,
+            l.eval_seconds,
+            l.peak_bytes as f64 / 1e6,
+            full
+        );
+    }
+    let b = &r.arrangement_bytes;
+    let _ = writeln!(
+        t,
+        "arrangement records: {:.0} bytes per vertex, {:.0} per sub-arc",
+        b.per_vertex, b.per_edge
+    );
     t
 }
 
 /// Runs `bench`: loads the case studies, times everything, prints the report.
 pub fn run(args: &BenchArgs) -> Result<(), Failure> {
+    if let Some(n) = args.launched_one {
+        let one = launched::measure_one(n, launched::ArrangementBytes::measure());
+        return super::print(&super::to_json(&one)?);
+    }
     let data = args
         .data
         .clone()
@@ -98,7 +132,10 @@ pub fn run(args: &BenchArgs) -> Result<(), Failure> {
             super::load(&data.join(file))?.swarm,
         ));
     }
-    let report = quick(&cases).map_err(|e| Failure::bad_input(vec![e]))?;
+    let mut report = quick(&cases).map_err(|e| Failure::bad_input(vec![e]))?;
+    let exe = std::env::current_exe()
+        .map_err(|e| Failure::output(format!("cannot find the ptzcov binary: {e}")))?;
+    report.launched = launched::measure_all(&exe).map_err(Failure::output)?;
     super::print(&if args.json {
         super::to_json(&report)?
     } else {

@@ -25,15 +25,30 @@ pub struct LocalView {
     pub gradient: AgentGradient,
 }
 
-/// Whether two guaranteed regions (closed ellipses) meet, decided exactly.
+/// Whether two guaranteed regions (closed ellipses) meet, decided exactly: disjoint bounding
+/// boxes never meet; regions whose inscribed discs about their centres overlap with a margin
+/// far above the rounding of the test do; the kernel decides the rest.
 fn regions_meet<K: ConicKernel + ?Sized>(kernel: &K, a: &Ellipse, b: &Ellipse) -> bool {
     if !overlap(&a.bbox(), &b.bbox()) {
         return false;
+    }
+    if discs_overlap(a, b) {
+        return true;
     }
     !matches!(
         kernel.intersect_ellipses(a, b).relation,
         EllipseRelation::Disjoint
     )
+}
+
+/// Whether the discs of radius σ_min (certified to lie in each ellipse) about the two centres
+/// surely overlap: the distance of the centres is below the sum of the radii by a relative
+/// margin of 10⁻⁹, which the few roundings of the test (each 2⁻⁵³ relative) cannot close.
+/// Launched swarms, where nearly every pair meets, are decided here without the pair's quartic.
+fn discs_overlap(a: &Ellipse, b: &Ellipse) -> bool {
+    let (ca, cb) = (a.center(), b.center());
+    let d = (ca[0] - cb[0]).hypot(ca[1] - cb[1]);
+    d < (a.radii().0 + b.radii().0) * (1.0 - 1e-9)
 }
 
 /// N_i for agent `i`: found with exact intersection tests against every other agent's region
@@ -49,24 +64,9 @@ pub fn neighbors_of<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K
         .collect()
 }
 
-/// Agent `i`'s view: the partition of Ω by its own and its neighbours' regions only.
-///
-/// ```
-/// use ptzcov::coverage::{local::local_view, Partition, gradient};
-/// use ptzcov::kernel::Kernel;
-/// let s = ptzcov::io::load_scenario(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_II.json")).unwrap();
-/// let central = gradient(&Partition::new(&s.swarm, &Kernel::new()), &s.swarm);
-/// let mine = local_view(&s.swarm, 0, &Kernel::new());
-/// assert!((mine.gradient.value[0] - central[0].value[0]).abs() < 1e-12);
-/// ```
-pub fn local_view<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K) -> LocalView {
-    view_with(swarm, i, neighbors_of(swarm, i, kernel), kernel)
-}
-
-/// Every agent's view at once: the guaranteed regions are computed once and candidate
-/// neighbours come from a grid over their bounding boxes, so this is near linear in the number
-/// of agents; each view is the same as [`local_view`]'s.
-pub fn local_views<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec<LocalView> {
+/// N_i for every agent, each increasing: the guaranteed regions are computed once and candidate
+/// pairs come from a grid over their bounding boxes.
+pub fn neighbor_lists<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec<Vec<usize>> {
     let ellipses = swarm.guaranteed_ellipses_in(&swarm.frame().0);
     let present: Vec<usize> = (0..ellipses.len())
         .filter(|&i| ellipses[i].is_some())
@@ -84,48 +84,131 @@ pub fn local_views<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec<Lo
             neighbors[j].push(i);
         }
     }
+    for n in &mut neighbors {
+        n.sort_unstable();
+    }
     neighbors
+}
+
+/// Agent `i`'s view: the partition of Ω by its own and its neighbours' regions only.
+///
+/// ```
+/// use ptzcov::coverage::{local::local_view, Partition, gradient};
+/// use ptzcov::kernel::Kernel;
+/// let s = ptzcov::io::load_scenario(&std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("data/case_study_II.json")).unwrap();
+/// let central = gradient(&Partition::new(&s.swarm, &Kernel::new()), &s.swarm);
+/// let mine = local_view(&s.swarm, 0, &Kernel::new());
+/// assert!((mine.gradient.value[0] - central[0].value[0]).abs() < 1e-12);
+/// ```
+pub fn local_view<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K) -> LocalView {
+    let neighbors = neighbors_of(swarm, i, kernel);
+    let mut members = neighbors.clone();
+    members.push(i);
+    members.sort_unstable();
+    let mut view = views_in(swarm, &members, &[i], kernel);
+    let mut only = view.pop().expect("one view");
+    only.neighbors = neighbors;
+    only
+}
+
+/// Every agent's view at once, with shared work: one partition per connected component of the
+/// neighbour graph (agents joined when their regions meet), read by all of its agents; each
+/// view equals [`local_view`]'s. A launched swarm, one component, costs one partition instead
+/// of one per agent, each of nearly the whole swarm.
+///
+/// Why this is still what agent i computes from its neighbours: its cell
+/// W_i = C_i ∖ ⋃_{f_j > f_i} C_j (eq. 14), the common regions it ties in and every sub-arc of
+/// ∂W_i lie in its closed guaranteed region C_i, which no region of an agent outside
+/// {i} ∪ N_i meets. So such a region adds no vertex on ∂C_i nor inside C_i: the component's
+/// partition and the partition of {i} ∪ N_i alone have the same sub-arcs bounding W_i, with the
+/// same end points from the same pair intersections, and the same labels on both sides of each.
+/// The area, mass, share and gradient of agent i are sums over exactly those sub-arcs; both
+/// partitions number the agents in increasing order, so the sub-arcs are met in the same order
+/// and the sums agree to the last bit (`distributed_equals_centralized` in tests/gradient.rs
+/// checks it on random swarms).
+pub fn local_views<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec<LocalView> {
+    let mut neighbors = neighbor_lists(swarm, kernel);
+    let mut views: Vec<Option<LocalView>> = vec![None; swarm.agents.len()];
+    for members in components(&neighbors) {
+        for view in views_in(swarm, &members, &members, kernel) {
+            let i = view.agent;
+            views[i] = Some(LocalView {
+                neighbors: std::mem::take(&mut neighbors[i]),
+                ..view
+            });
+        }
+    }
+    views
         .into_iter()
-        .enumerate()
-        .map(|(i, mut n)| {
-            n.sort_unstable();
-            view_with(swarm, i, n, kernel)
-        })
+        .map(|v| v.expect("every agent is in a component"))
         .collect()
 }
 
-/// Agent `i`'s view given its neighbours (increasing).
-fn view_with<K: ConicKernel + ?Sized>(
+/// The connected components of the graph `neighbors`, each increasing, in order of their
+/// smallest member.
+fn components(neighbors: &[Vec<usize>]) -> Vec<Vec<usize>> {
+    let mut seen = vec![false; neighbors.len()];
+    let mut out = Vec::new();
+    for start in 0..neighbors.len() {
+        if seen[start] {
+            continue;
+        }
+        seen[start] = true;
+        let mut members = vec![start];
+        let mut k = 0;
+        while k < members.len() {
+            for &j in &neighbors[members[k]] {
+                if !std::mem::replace(&mut seen[j], true) {
+                    members.push(j);
+                }
+            }
+            k += 1;
+        }
+        members.sort_unstable();
+        out.push(members);
+    }
+    out
+}
+
+/// The views of agents `wanted` read off the partition of Ω by the regions of `members`
+/// (increasing, holding `wanted` and all their neighbours) alone; their `neighbors` are left
+/// empty for the caller.
+fn views_in<K: ConicKernel + ?Sized>(
     swarm: &Swarm,
-    i: usize,
-    neighbors: Vec<usize>,
+    members: &[usize],
+    wanted: &[usize],
     kernel: &K,
-) -> LocalView {
+) -> Vec<LocalView> {
     let sub = Swarm {
         region: swarm.region.clone(),
-        agents: std::iter::once(i)
-            .chain(neighbors.iter().copied())
-            .map(|j| swarm.agents[j])
-            .collect(),
+        agents: members.iter().map(|&j| swarm.agents[j]).collect(),
         camera: swarm.camera,
         quality_fn: swarm.quality_fn.clone(),
         density: swarm.density.clone(),
     };
     let p = Partition::new(&sub, kernel);
-    let g = gradient(&p, &sub)[0];
-    let tied: f64 = p
-        .common
+    let g = gradient(&p, &sub);
+    wanted
         .iter()
-        .zip(&p.common_mass)
-        .filter(|(c, _)| c.agents.contains(&0))
-        .map(|(c, m)| c.quality * m / c.agents.len() as f64)
-        .sum();
-    LocalView {
-        agent: i,
-        neighbors,
-        cell_area: p.cell_area[0],
-        cell_mass: p.cell_mass[0],
-        share: p.quality[0] * p.cell_mass[0] + tied,
-        gradient: g,
-    }
+        .map(|&i| {
+            let k = members
+                .binary_search(&i)
+                .expect("wanted agents are members");
+            let tied: f64 = p
+                .common
+                .iter()
+                .zip(&p.common_mass)
+                .filter(|(c, _)| c.agents.contains(&k))
+                .map(|(c, m)| c.quality * m / c.agents.len() as f64)
+                .sum();
+            LocalView {
+                agent: i,
+                neighbors: Vec::new(),
+                cell_area: p.cell_area[k],
+                cell_mass: p.cell_mass[k],
+                share: p.quality[k] * p.cell_mass[k] + tied,
+                gradient: g[k],
+            }
+        })
+        .collect()
 }
