@@ -1,7 +1,7 @@
 //! Swarms launched from one spot (`ptzcov::workload::launched_swarm`, seed 1, PTZ cameras) of
 //! 100, 1000 and 5000 agents: one control step, one `eval --json` report (with every agent's
-//! local view), and the full arrangement of every crossing (100 and 1000 only: at 5000 it does
-//! not fit in memory). Small sample counts. `cargo bench --bench launched`.
+//! local view), and the full arrangement of every crossing (100 only: at 1000 today's path grew
+//! past 19 GB before it was stopped). Small sample counts. `cargo bench --bench launched`.
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use ptzcov::benchmark::launched::{eval, full_arrangement};
@@ -32,7 +32,7 @@ fn launched(c: &mut Criterion) {
     g.finish();
     let mut g = c.benchmark_group("launched_full_arrangement");
     g.sample_size(10);
-    for (n, s) in swarms.iter().filter(|(n, _)| *n <= 1000) {
+    for (n, s) in swarms.iter().filter(|(n, _)| *n <= 100) {
         g.bench_with_input(BenchmarkId::from_parameter(n), s, |b, s| {
             b.iter(|| black_box(full_arrangement(s)))
         });

@@ -1,5 +1,6 @@
 //! `ptzcov bench --json` reports every documented field. It times workloads of up to 10 000
-//! agents, so it is ignored in the default debug run: `cargo test --release -- --ignored`.
+//! agents, so it is ignored in the default debug run: `cargo test --release -- --ignored`. One
+//! small launched swarm (`bench --launched-one`) runs in the default run.
 
 use std::process::Command;
 
@@ -27,6 +28,24 @@ fn bench_json_has_every_field() {
     };
     assert_eq!(ns("arrangement"), [10, 100, 300, 1000, 10000]);
     assert_eq!(ns("step"), [3, 6, 100, 1000, 10000]);
+    assert_eq!(ns("launched"), [100, 1000, 5000]);
+    for l in v["launched"].as_array().unwrap() {
+        for k in ["step_seconds", "eval_seconds", "peak_bytes"] {
+            assert!(l[k].as_f64().is_some_and(|x| x > 0.0), "{k}");
+        }
+    }
+    assert!(
+        v["launched"][0]["full_arrangement_seconds"]
+            .as_f64()
+            .is_some()
+    );
+    assert!(v["launched"][2]["full_arrangement_seconds"].is_null());
+    for k in ["per_vertex", "per_edge", "per_containment_entry"] {
+        assert!(
+            v["arrangement_bytes"][k].as_f64().is_some_and(|x| x > 0.0),
+            "{k}"
+        );
+    }
     let kernels = v["kernels"].as_array().expect("kernels");
     let names: Vec<_> = kernels
         .iter()
@@ -63,4 +82,32 @@ fn bench_json_has_every_field() {
             "polygons are not exact"
         );
     }
+}
+
+/// One launched size measured in this process, as `bench` runs it in a child per size: every
+/// field present, the full arrangement built where it is small, and the partition's arrangement
+/// no larger than the full one.
+#[test]
+fn bench_launched_one_reports_a_small_launched_swarm() {
+    let out = Command::new(env!("CARGO_BIN_EXE_ptzcov"))
+        .args(["bench", "--launched-one", "20"])
+        .output()
+        .expect("runs");
+    assert_eq!(out.status.code(), Some(0));
+    let v: serde_json::Value = serde_json::from_slice(&out.stdout).expect("JSON");
+    assert_eq!(v["n"], 20);
+    for k in [
+        "step_seconds",
+        "eval_seconds",
+        "peak_bytes",
+        "full_arrangement_seconds",
+    ] {
+        assert!(v[k].as_f64().is_some_and(|x| x > 0.0), "{k}");
+    }
+    let (part, full) = (
+        v["partition_vertices"].as_u64().unwrap(),
+        v["full_arrangement_vertices"].as_u64().unwrap(),
+    );
+    assert!(part > 0 && part <= full, "{part} vs {full}");
+    assert!(v["cells"].as_u64().is_some_and(|c| (1..=20).contains(&c)));
 }

@@ -17,8 +17,9 @@ use std::time::Instant;
 /// The sizes `bench` measures.
 pub const SIZES: [usize; 3] = [100, 1000, 5000];
 
-/// The full arrangement is built only if its estimated size stays below this (bytes).
-pub const FULL_ARRANGEMENT_BUDGET: f64 = 4e9;
+/// The full arrangement is built only if its estimated size stays below this (bytes): the
+/// machine's memory is shared.
+pub const FULL_ARRANGEMENT_BUDGET: f64 = 2e9;
 
 /// One launched swarm of `n` agents (seed 1, PTZ cameras).
 #[derive(Debug, Clone, Serialize, Deserialize)]
@@ -37,9 +38,10 @@ pub struct LaunchedTiming {
     pub partition_vertices: usize,
     /// Cells with area > 0.
     pub cells: usize,
-    /// The full arrangement's estimated size from its candidate pairs, decided before building
-    /// it: four crossings per pair of meeting bounding boxes, each with a vertex and two
-    /// sub-arcs at the bytes of [`ArrangementBytes`] (bytes).
+    /// The full arrangement's estimated size from its P candidate pairs (meeting bounding
+    /// boxes), decided before building it: at most four crossings per pair, each a vertex and
+    /// two sub-arcs at the bytes of [`ArrangementBytes`], each sub-arc's containment list as
+    /// long as the mean number of other boxes a box meets, 2P/n (bytes).
     pub full_arrangement_estimate_bytes: f64,
     /// Time of building the full arrangement of today's path, every crossing of every pair;
     /// `None` where the estimate exceeds [`FULL_ARRANGEMENT_BUDGET`] (s).
@@ -49,46 +51,43 @@ pub struct LaunchedTiming {
 }
 
 /// The bytes an arrangement's records occupy, per vertex and per sub-arc: the structs, the
-/// small vectors that spilled to the heap, the containment lists and each curve's list of its
-/// sub-arcs (the kernel's exact points and parameters are not counted).
+/// small vectors that spilled to the heap and each curve's list of its sub-arcs; apart from
+/// them, each sub-arc's containment list (the curves strictly containing it), which grows with
+/// the depth of the arrangement. The kernel's exact points and parameters are not counted.
 #[derive(Debug, Clone, Copy, Serialize, Deserialize)]
 pub struct ArrangementBytes {
     /// Bytes per vertex.
     pub per_vertex: f64,
-    /// Bytes per sub-arc.
+    /// Bytes per sub-arc, its containment list apart.
     pub per_edge: f64,
+    /// Bytes per entry of a containment list.
+    pub per_containment_entry: f64,
+    /// Mean entries of a sub-arc's containment list in the arrangement measured.
+    pub containment_per_edge: f64,
 }
 
 impl ArrangementBytes {
     /// The records of `arr`, counted.
     pub fn of(arr: &Arrangement) -> Self {
+        use crate::arrangement::{Contact, Edge, Passage, Vertex};
         let vertices = arr.vertices();
         let heap =
             |len: usize, inline: usize, item: usize| if len > inline { len * item } else { 0 };
         let vertex_bytes: usize = vertices
             .iter()
             .map(|v| {
-                size_of::<crate::arrangement::Vertex>()
-                    + heap(
-                        v.passages().len(),
-                        2,
-                        size_of::<crate::arrangement::Passage>(),
-                    )
-                    + heap(
-                        v.contacts().len(),
-                        1,
-                        size_of::<crate::arrangement::Contact>(),
-                    )
+                size_of::<Vertex>()
+                    + heap(v.passages().len(), 2, size_of::<Passage>())
+                    + heap(v.contacts().len(), 1, size_of::<Contact>())
             })
             .sum();
-        let edges = arr.edges().len();
-        let edge_bytes = edges * (size_of::<crate::arrangement::Edge>() + size_of::<usize>())
-            + (0..edges)
-                .map(|e| arr.inside(e).len() * size_of::<usize>())
-                .sum::<usize>();
+        let edges = arr.edges().len().max(1) as f64;
+        let entries: usize = (0..arr.edges().len()).map(|e| arr.inside(e).len()).sum();
         ArrangementBytes {
             per_vertex: vertex_bytes as f64 / vertices.len().max(1) as f64,
-            per_edge: edge_bytes as f64 / edges.max(1) as f64,
+            per_edge: (size_of::<Edge>() + size_of::<usize>()) as f64,
+            per_containment_entry: size_of::<usize>() as f64,
+            containment_per_edge: entries as f64 / edges,
         }
     }
 
@@ -140,7 +139,9 @@ fn full_estimate(swarm: &Swarm, bytes: ArrangementBytes) -> f64 {
                 .count()
         })
         .sum();
-    4.0 * pairs as f64 * (bytes.per_vertex + 2.0 * bytes.per_edge)
+    let (pairs, n) = (pairs as f64, boxes.len().max(1) as f64);
+    let per_edge = bytes.per_edge + bytes.per_containment_entry * 2.0 * pairs / n;
+    4.0 * pairs * (bytes.per_vertex + 2.0 * per_edge)
 }
 
 /// The peak resident set of this process (`VmHWM`), bytes; 0 where /proc is not available.
