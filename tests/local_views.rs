@@ -6,7 +6,7 @@
 
 mod common;
 
-use ptzcov::coverage::local::{local_view, local_views, neighbor_lists};
+use ptzcov::coverage::local::{local_view, local_views, local_views_given, neighbor_lists};
 use ptzcov::coverage::{CameraMode, Partition, Swarm, gradient};
 use ptzcov::kernel::{ConicKernel, EllipseRelation, Kernel};
 use ptzcov::workload::{OCTAGON, launch_limits, launched_states, launched_swarm};
@@ -18,6 +18,8 @@ fn assert_views_match(s: &Swarm, what: &str) {
     let p = Partition::new(s, &k);
     let central = gradient(&p, s);
     let views = local_views(s, &k);
+    // What `eval` calls, the central partition read where one component holds every agent.
+    assert_eq!(views, local_views_given(s, &k, (&p, &central)), "{what}");
     let shares: f64 = views.iter().map(|v| v.share).sum();
     let h = p.objective();
     assert!(

@@ -4,7 +4,7 @@
 use super::Failure;
 use super::arrangement::ArrangementSize;
 use crate::certify;
-use crate::coverage::local::local_views;
+use crate::coverage::local::local_views_given;
 use crate::coverage::{Loop, Partition, STATE_NAMES, Swarm, gradient, neighbors};
 use crate::kernel::{Counters, Kernel};
 use crate::plot;
@@ -203,7 +203,7 @@ impl EvalReport {
         let pieces = p.cell_pieces(loops);
         let gradients = gradient(p, swarm);
         let mut neighbors = neighbors(p);
-        let locals = local_views(swarm, kernel);
+        let locals = local_views_given(swarm, kernel, (p, &gradients));
         let agents = swarm
             .agents
             .iter()

@@ -127,10 +127,38 @@ pub fn local_view<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K) 
 /// and the sums agree to the last bit (`distributed_equals_centralized` in tests/gradient.rs
 /// checks it on random swarms).
 pub fn local_views<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec<LocalView> {
+    views_by_component(swarm, kernel, None)
+}
+
+/// [`local_views`], given `whole`, the partition of all of `swarm` and its gradients (what
+/// `eval` has built anyway): a component holding every agent (a launched swarm) has that
+/// partition as its own, built from the same agents in the same order, so it is read, not
+/// built again; each view is still the same as [`local_view`]'s.
+pub fn local_views_given<K: ConicKernel + ?Sized>(
+    swarm: &Swarm,
+    kernel: &K,
+    whole: (&Partition, &[AgentGradient]),
+) -> Vec<LocalView> {
+    views_by_component(swarm, kernel, Some(whole))
+}
+
+/// The views of every agent, one partition per component (`whole`, if given, for a component
+/// of every agent).
+fn views_by_component<K: ConicKernel + ?Sized>(
+    swarm: &Swarm,
+    kernel: &K,
+    whole: Option<(&Partition, &[AgentGradient])>,
+) -> Vec<LocalView> {
     let mut neighbors = neighbor_lists(swarm, kernel);
     let mut views: Vec<Option<LocalView>> = vec![None; swarm.agents.len()];
     for members in components(&neighbors) {
-        for view in views_in(swarm, &members, &members, kernel) {
+        let read = match whole {
+            Some((p, g)) if members.len() == swarm.agents.len() => {
+                read_views(p, g, &members, &members)
+            }
+            _ => views_in(swarm, &members, &members, kernel),
+        };
+        for view in read {
             let i = view.agent;
             views[i] = Some(LocalView {
                 neighbors: std::mem::take(&mut neighbors[i]),
@@ -187,7 +215,17 @@ fn views_in<K: ConicKernel + ?Sized>(
         density: swarm.density.clone(),
     };
     let p = Partition::new(&sub, kernel);
-    let g = gradient(&p, &sub);
+    read_views(&p, &gradient(&p, &sub), members, wanted)
+}
+
+/// The views of agents `wanted` read off `p`, the partition of the agents `members`
+/// (increasing) numbered in that order, with its gradients `g`.
+fn read_views(
+    p: &Partition,
+    g: &[AgentGradient],
+    members: &[usize],
+    wanted: &[usize],
+) -> Vec<LocalView> {
     wanted
         .iter()
         .map(|&i| {
