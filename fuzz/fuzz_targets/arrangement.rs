@@ -122,7 +122,7 @@ fn check(kernel: &Kernel, arr: &Arrangement) {
             }
             let side = kernel.side(on, edge.sample(), &Curve::Ellipse(ec));
             assert_ne!(side, Side::On, "sample of sub-arc {e} on curve {c}");
-            let listed = arr.inside(e).contains(&c);
+            let listed = arr.inside(e).contains(&(c as u32));
             assert_eq!(listed, side == Side::Inside, "sub-arc {e} inside curve {c}");
         }
     }

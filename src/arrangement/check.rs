@@ -86,9 +86,8 @@ impl Arrangement {
             let inside = self.inside(e);
             ensure!(
                 inside.windows(2).all(|w| w[0] < w[1])
-                    && inside.iter().all(
-                        |&c| c != ed.curve && matches!(self.curves[c].curve, Curve::Ellipse(_))
-                    ),
+                    && inside.iter().all(|&c| c as usize != ed.curve
+                        && matches!(self.curves[c as usize].curve, Curve::Ellipse(_))),
                 "containment set {inside:?} of sub-arc {e} (curve {})",
                 ed.curve
             );

@@ -243,8 +243,9 @@ pub struct Arrangement {
     pub(crate) edges: Vec<Edge>,
     /// For each input ellipse, the index of its (merged) curve.
     pub(crate) curve_of_input: Vec<usize>,
-    /// The containment sets of all sub-arcs, end to end.
-    containment: Vec<usize>,
+    /// The containment sets of all sub-arcs, end to end, as `u32` curve indices: in a dense
+    /// arrangement these lists, one entry per containing ellipse, outweigh every other record.
+    containment: Vec<u32>,
     /// The kernel's answers, each common point with its parameters on both curves.
     points: PointStore,
 }
@@ -331,8 +332,9 @@ impl Arrangement {
         self.edges[e].params.map(|r| self.points.param(r))
     }
 
-    /// The ellipse curves (indices into `curves`) that strictly contain sub-arc `e`, increasing.
-    pub fn inside(&self, e: usize) -> &[usize] {
+    /// The ellipse curves (indices into `curves`, as `u32`) that strictly contain sub-arc `e`,
+    /// increasing.
+    pub fn inside(&self, e: usize) -> &[u32] {
         &self.containment[self.edges[e].inside.clone()]
     }
 

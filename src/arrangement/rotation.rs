@@ -69,7 +69,7 @@ impl<K: ConicKernel + ?Sized> Local<'_, K> {
     }
 
     fn contains(&self, edge: usize, curve: usize) -> bool {
-        self.arr.inside(edge).binary_search(&curve).is_ok()
+        self.arr.inside(edge).binary_search(&(curve as u32)).is_ok()
     }
 
     /// Whether `h`'s sub-arc starts into the left side of `g`'s curve, directed as `g`.

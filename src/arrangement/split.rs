@@ -121,7 +121,8 @@ impl<'a, K: ConicKernel + ?Sized> Splitter<'a, K> {
             }
             let e = arr.edges.len();
             let range = arr.containment.len()..arr.containment.len() + self.inside.len();
-            arr.containment.extend_from_slice(&self.inside);
+            let curve_id = |&c: &usize| u32::try_from(c).expect("fewer than 2³² curves");
+            arr.containment.extend(self.inside.iter().map(curve_id));
             let ends = if k == 0 {
                 SubArcEnds::WHOLE
             } else {

@@ -11,7 +11,7 @@ use crate::kernel::{Ellipse, Kernel};
 use crate::workload::launched_swarm;
 use serde::{Deserialize, Serialize};
 use std::hint::black_box;
-use std::mem::size_of;
+use std::mem::{size_of, size_of_val};
 use std::time::Instant;
 
 /// The sizes `bench` measures.
@@ -82,11 +82,12 @@ impl ArrangementBytes {
             })
             .sum();
         let edges = arr.edges().len().max(1) as f64;
-        let entries: usize = (0..arr.edges().len()).map(|e| arr.inside(e).len()).sum();
+        let lists = (0..arr.edges().len()).map(|e| arr.inside(e));
+        let (entries, bytes) = lists.fold((0, 0), |(n, b), l| (n + l.len(), b + size_of_val(l)));
         ArrangementBytes {
             per_vertex: vertex_bytes as f64 / vertices.len().max(1) as f64,
             per_edge: (size_of::<Edge>() + size_of::<usize>()) as f64,
-            per_containment_entry: size_of::<usize>() as f64,
+            per_containment_entry: bytes as f64 / entries.max(1) as f64,
             containment_per_edge: entries as f64 / edges,
         }
     }

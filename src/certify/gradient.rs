@@ -182,7 +182,7 @@ pub fn gradients<A: Arith>(
                 let m_out = arr
                     .inside(ed)
                     .iter()
-                    .flat_map(|&k| arr.curves[k].owners.iter())
+                    .flat_map(|&k| arr.curves[k as usize].owners.iter())
                     .fold(zero.clone(), |m, &j| m.max(&q[j]));
                 let gain = pos(&q[i].sub(&m_out));
                 if gain.hi() <= 0.0 {

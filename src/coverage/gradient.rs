@@ -193,7 +193,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                 }
                 // Outward, the swept region is covered by `inside` ∪ {i}; inward (only for
                 // identical footprints) it stays covered by the other owners.
-                let m_out = top_quality(p, arr.inside(ed).iter().copied());
+                let m_out = top_quality(p, arr.inside(ed).iter().map(|&c| c as usize));
                 let others = owners
                     .iter()
                     .filter(|&&j| j != i)
@@ -561,7 +561,7 @@ pub fn neighbors(p: &Partition) -> Vec<Vec<usize>> {
     for (k, e) in arr.edges.iter().enumerate() {
         for &c in arr.inside(k) {
             for &i in &arr.curves[e.curve].owners {
-                for &j in &arr.curves[c].owners {
+                for &j in &arr.curves[c as usize].owners {
                     out[i].push(j);
                     out[j].push(i);
                 }

@@ -240,7 +240,7 @@ impl Labeller<'_> {
     /// The labels of the two sides of sub-arc `e`.
     fn sides(&mut self, e: usize) -> [Label; 2] {
         let ed = &self.arr.edges[e];
-        let inside = self.arr.inside(e).iter().copied();
+        let inside = self.arr.inside(e).iter().map(|&c| c as usize);
         match (ed.placement, self.arr.curves[ed.curve].curve) {
             (Placement::Outside, _) => [Label::Outside, Label::Outside],
             (Placement::Boundary, _) => [self.of(inside), Label::Outside],
