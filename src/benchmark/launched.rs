@@ -193,11 +193,24 @@ pub fn measure_one(n: usize, bytes: ArrangementBytes) -> LaunchedTiming {
     }
 }
 
+/// Whether [`Partition::new`] builds the full arrangement, every crossing: then a size whose
+/// full arrangement is estimated over [`FULL_ARRANGEMENT_BUDGET`] is left out of
+/// [`measure_all`] (its step alone would not fit in memory).
+pub const PARTITION_BUILDS_FULL_ARRANGEMENT: bool = true;
+
 /// Every size of [`SIZES`], each measured by `exe bench --launched-one N` in a child process
-/// (`exe`: the `ptzcov` binary), one after another.
+/// (`exe`: the `ptzcov` binary), one after another; a size whose step would not fit is left out
+/// ([`PARTITION_BUILDS_FULL_ARRANGEMENT`]).
 pub fn measure_all(exe: &std::path::Path) -> Result<Vec<LaunchedTiming>, String> {
+    let bytes = ArrangementBytes::measure();
+    let fits = |n: usize| {
+        !PARTITION_BUILDS_FULL_ARRANGEMENT
+            || full_estimate(&launched_swarm(n, 1, CameraMode::Ptz), bytes)
+                <= FULL_ARRANGEMENT_BUDGET
+    };
     SIZES
         .iter()
+        .filter(|&&n| fits(n))
         .map(|n| {
             let out = std::process::Command::new(exe)
                 .args(["bench", "--launched-one", &n.to_string()])
