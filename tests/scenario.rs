@@ -119,7 +119,7 @@ fn shipped_data_files_validate() {
         .filter(|p| p.extension().is_some_and(|e| e == "json" || e == "toml"))
         .collect();
     names.sort();
-    assert_eq!(names.len(), 5, "{names:?}");
+    assert_eq!(names.len(), 6, "{names:?}");
     for path in &names {
         let s = load_scenario(path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
         assert!(
@@ -136,11 +136,16 @@ fn shipped_data_files_validate() {
         assert_eq!(s.file.density, DensitySpec::Uniform);
         for a in &s.swarm.agents {
             let l = a.limits;
+            // The launched swarm has the issue's r = 0.05 (issue 13), the others the paper's.
+            let r = match path.ends_with("launch_50.json") {
+                true => 0.05,
+                false => 0.1,
+            };
             let paper = [
                 50f64.to_radians(),
                 15f64.to_radians(),
                 35f64.to_radians(),
-                0.1,
+                r,
             ];
             assert_eq!(
                 [l.h_max, l.delta_min, l.delta_max, l.r],

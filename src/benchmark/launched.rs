@@ -198,19 +198,26 @@ pub fn measure_one(n: usize, bytes: ArrangementBytes) -> LaunchedTiming {
 /// [`measure_all`] (its step alone would not fit in memory).
 pub const PARTITION_BUILDS_FULL_ARRANGEMENT: bool = true;
 
+/// Whether a step of `swarm` fits in memory: always, unless [`Partition::new`] builds the full
+/// arrangement ([`PARTITION_BUILDS_FULL_ARRANGEMENT`]); then only if its estimate stays within
+/// [`FULL_ARRANGEMENT_BUDGET`].
+pub fn step_fits(swarm: &Swarm, bytes: ArrangementBytes) -> bool {
+    !PARTITION_BUILDS_FULL_ARRANGEMENT || full_fits(swarm, bytes)
+}
+
+/// Whether the full arrangement of `swarm` is estimated within [`FULL_ARRANGEMENT_BUDGET`].
+pub fn full_fits(swarm: &Swarm, bytes: ArrangementBytes) -> bool {
+    full_estimate(swarm, bytes) <= FULL_ARRANGEMENT_BUDGET
+}
+
 /// Every size of [`SIZES`], each measured by `exe bench --launched-one N` in a child process
 /// (`exe`: the `ptzcov` binary), one after another; a size whose step would not fit is left out
 /// ([`PARTITION_BUILDS_FULL_ARRANGEMENT`]).
 pub fn measure_all(exe: &std::path::Path) -> Result<Vec<LaunchedTiming>, String> {
     let bytes = ArrangementBytes::measure();
-    let fits = |n: usize| {
-        !PARTITION_BUILDS_FULL_ARRANGEMENT
-            || full_estimate(&launched_swarm(n, 1, CameraMode::Ptz), bytes)
-                <= FULL_ARRANGEMENT_BUDGET
-    };
     SIZES
         .iter()
-        .filter(|&&n| fits(n))
+        .filter(|&&n| step_fits(&launched_swarm(n, 1, CameraMode::Ptz), bytes))
         .map(|n| {
             let out = std::process::Command::new(exe)
                 .args(["bench", "--launched-one", &n.to_string()])
