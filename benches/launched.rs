@@ -21,7 +21,7 @@ fn launched(c: &mut Criterion) {
     let mut g = c.benchmark_group("launched_step");
     g.sample_size(10);
     for (n, s) in &swarms {
-        g.bench_with_input(BenchmarkId::from_parameter(n), *s, |b, s| {
+        g.bench_with_input(BenchmarkId::from_parameter(n), s, |b, s| {
             b.iter(|| black_box(step(s)))
         });
     }
@@ -29,7 +29,7 @@ fn launched(c: &mut Criterion) {
     let mut g = c.benchmark_group("launched_eval");
     g.sample_size(10);
     for (n, s) in &swarms {
-        g.bench_with_input(BenchmarkId::from_parameter(n), *s, |b, s| {
+        g.bench_with_input(BenchmarkId::from_parameter(n), s, |b, s| {
             b.iter(|| black_box(eval(s)))
         });
     }
