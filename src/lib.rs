@@ -24,13 +24,14 @@
 //! | [`coverage::integrals`] | closed-form arc integrals; density integrals along arcs and edges of Ω | — |
 //! | [`coverage::quadrature`] | Gauss–Kronrod quadrature that resolves every Gaussian bump, tolerance relative to the density's scale (proofs/quadrature.md) | — |
 //! | [`coverage::gradient`](mod@coverage::gradient) | ∂H/∂X_i, one-sided at ties of quality, at identical footprints and where r equals a minor semi-axis | eqs. (18)–(22), corrected in proofs/gradient.md |
+//! | [`coverage::gradient_paper`] | the gradient as the paper prints it (`"law": "paper"`): arcs bordering others' common regions dropped, the strict cell's area term, ∂(a − r)/∂z = (a − r)/z | eqs. (18)–(27) as printed |
 //! | [`coverage::check`] | finite differences of the exact H with Richardson extrapolation, aware of contact events within the stencil | — |
 //! | [`coverage::local`] | each agent's own computation from its neighbours N_i | eq. (17), remarks |
 //! | [`coverage::baseline`] | the reference code's method: polygons and polygon clipping | — |
 //! | [`sim`] | the simulator: the projected flow Ẋ = Π(K·∇H) integrated adaptively (Runge–Kutta–Chebyshev, events located, H safeguarded), or fixed or monotone explicit steps | eqs. (7)–(11), (18)–(22) |
 //! | [`plot`], [`plot::partition`], [`plot::arcs`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t); the regions' boundaries as exact arc records for other back ends (the Python bindings in `python/`) | Figs. 2–5 |
 //! | [`io`], [`io::output`] | scenario and ellipse-list files, a run's files, outputs written all or nothing | — |
-//! | `cli` (feature `cli`, on by default; not public API) | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `bench` | — |
+//! | `cli` (feature `cli`, on by default; not public API) | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `compare-models`, `bench` | — |
 //! | [`certify`] | certified enclosures `[lo, hi]` of the exact H, areas and gradient (φ constant), in interval arithmetic generic over [`certify::Arith`] (binary64 balls and intervals, `rug` rationals); certified step comparisons and ascent directions (proofs/enclosures.md) | eqs. (12)–(22) |
 //! | `benchmark` (feature `cli`), `workload` (not public API) | quick timings, the plain kernel against the certified one, the degenerate fixtures' reader; the seeded benchmark workloads | — |
 //!

@@ -21,7 +21,7 @@ pub mod ranges;
 mod text;
 mod validate;
 
-use crate::coverage::{AgentLimits, AgentState, CameraMode};
+use crate::coverage::{AgentLimits, AgentState, CameraMode, Law};
 use serde::{Deserialize, Serialize};
 
 pub use error::{Problem, ScenarioError};
@@ -180,7 +180,7 @@ pub struct DensityComponent {
 }
 
 /// Simulator settings; every field is optional, with the defaults dt = 0.1 s, t_final = 30 s,
-/// all gains 1 and tolerance 1e-6.
+/// all gains 1, tolerance 1e-6 and the exact law.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SimulationSettings {
@@ -192,6 +192,10 @@ pub struct SimulationSettings {
     pub gains: Gains,
     /// Convergence tolerance of the simulator, ≥ 0.
     pub tolerance: f64,
+    /// The gradient the controller steers with: `"exact"` (default) or `"paper"`, the printed
+    /// law of eqs. (18)–(22) ([`Law`]).
+    #[serde(skip_serializing_if = "Law::is_exact")]
+    pub law: Law,
 }
 
 impl Default for SimulationSettings {
@@ -201,6 +205,7 @@ impl Default for SimulationSettings {
             t_final: 30.0,
             gains: Gains::default(),
             tolerance: 1e-6,
+            law: Law::Exact,
         }
     }
 }

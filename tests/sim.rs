@@ -5,7 +5,7 @@
 mod common;
 
 use common::random_swarm;
-use ptzcov::coverage::{CameraMode, Swarm};
+use ptzcov::coverage::{CameraMode, Law, Swarm};
 use ptzcov::sim::{Mode, Run, Settings, Stop, project_to_region, simulate};
 
 fn settings(mode: Mode, t_final: f64) -> Settings {
@@ -19,6 +19,7 @@ fn settings(mode: Mode, t_final: f64) -> Settings {
         max_steps: 100_000,
         rtol: 1e-6,
         atol: 1e-6,
+        law: Law::Exact,
     }
 }
 

@@ -2,8 +2,10 @@
 //! as an aligned table or as JSON.
 
 use super::{EXIT_CHECK_FAILED, Failure};
-use crate::coverage::check::{ComponentCheck, Kind, check_gradient};
-use clap::Args;
+use crate::coverage::check::{ComponentCheck, Kind, check_against};
+use crate::coverage::{Law, Partition};
+use crate::kernel::Kernel;
+use clap::{Args, ValueEnum};
 use serde::Serialize;
 use std::fmt::Write;
 use std::path::PathBuf;
@@ -22,6 +24,28 @@ pub struct CheckGradientArgs {
     /// ...or its absolute error is at most this (positive, finite).
     #[arg(long, value_name = "TOL", default_value_t = 1e-9, value_parser = super::positive_finite)]
     pub abs_tol: f64,
+    /// The gradient to check [default: the scenario's `simulation.law`, itself `exact` by
+    /// default]; `paper`, the printed law, is expected to fail.
+    #[arg(long, value_enum)]
+    pub law: Option<LawArg>,
+}
+
+/// The gradient a command uses (see [`Law`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum LawArg {
+    /// ∂H as finite differences confirm it.
+    Exact,
+    /// The paper's printed formulas, eqs. (18)–(22).
+    Paper,
+}
+
+impl From<LawArg> for Law {
+    fn from(l: LawArg) -> Law {
+        match l {
+            LawArg::Exact => Law::Exact,
+            LawArg::Paper => Law::Paper,
+        }
+    }
 }
 
 /// The report of `check-gradient`.
@@ -41,11 +65,13 @@ pub struct CheckReport {
     pub rel_tol: f64,
     /// The absolute tolerance.
     pub abs_tol: f64,
+    /// The gradient checked: `"exact"` or `"paper"`.
+    pub law: &'static str,
 }
 
 impl CheckReport {
-    /// The report of `components`, checked with these tolerances.
-    pub fn new(components: Vec<ComponentCheck>, rel_tol: f64, abs_tol: f64) -> Self {
+    /// The report of `components` of the gradient of `law`, checked with these tolerances.
+    pub fn new(components: Vec<ComponentCheck>, rel_tol: f64, abs_tol: f64, law: Law) -> Self {
         let max_relative_error = components
             .iter()
             .flat_map(|c| c.differences.iter())
@@ -59,6 +85,7 @@ impl CheckReport {
             max_relative_error,
             rel_tol,
             abs_tol,
+            law: law.name(),
         }
     }
 
@@ -107,13 +134,14 @@ impl CheckReport {
             out,
             "{} components, {} outside the tolerance (relative {:e}, absolute {:e}), {} with a \
              contact event within the stencil; largest relative error of a compared derivative \
-             beyond the absolute tolerance {:.2e}",
+             beyond the absolute tolerance {:.2e}; the {} law's gradient",
             self.components.len(),
             self.failures,
             self.rel_tol,
             self.abs_tol,
             self.events,
-            self.max_relative_error
+            self.max_relative_error,
+            self.law
         );
         out
     }
@@ -123,8 +151,11 @@ impl CheckReport {
 /// outside the tolerance.
 pub fn run(args: &CheckGradientArgs) -> Result<(), Failure> {
     let scenario = super::load(&args.scenario)?;
-    let checks = check_gradient(&scenario.swarm, args.rel_tol, args.abs_tol);
-    let report = CheckReport::new(checks, args.rel_tol, args.abs_tol);
+    let law = args.law.map_or(scenario.simulation.law, Law::from);
+    let swarm = &scenario.swarm;
+    let grads = law.gradient(&Partition::new(swarm, &Kernel::new()), swarm);
+    let checks = check_against(swarm, &grads, args.rel_tol, args.abs_tol);
+    let report = CheckReport::new(checks, args.rel_tol, args.abs_tol, law);
     let text = if args.json {
         super::to_json(&report)?
     } else {
@@ -137,10 +168,11 @@ pub fn run(args: &CheckGradientArgs) -> Result<(), Failure> {
     Err(Failure {
         code: EXIT_CHECK_FAILED,
         messages: vec![format!(
-            "{} of {} components are outside the tolerance: relative error > {:e} and absolute \
-             error > {:e}",
+            "{} of {} components of the {} law's gradient are outside the tolerance: relative \
+             error > {:e} and absolute error > {:e}",
             report.failures,
             report.components.len(),
+            report.law,
             args.rel_tol,
             args.abs_tol
         )],

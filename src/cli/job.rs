@@ -64,6 +64,10 @@ pub struct RunOptions {
     /// Flow mode: the spacing of the output grid (seconds) [default: the scenario's dt]
     #[arg(long, value_name = "SECONDS", value_parser = super::positive_finite)]
     pub output_dt: Option<f64>,
+    /// The gradient the controller steers with [default: the scenario's `simulation.law`,
+    /// itself `exact` by default]; `paper` is the printed law of eqs. (18)–(22).
+    #[arg(long, value_enum)]
+    pub law: Option<super::check_gradient::LawArg>,
     /// Also record every accepted step (steps.csv).
     #[arg(long, value_enum)]
     pub record: Option<Record>,
@@ -125,6 +129,9 @@ impl Job {
         if let Some(t_final) = options.t_final {
             s.t_final = t_final;
         }
+        if let Some(law) = options.law {
+            s.law = law.into();
+        }
         let check = |dt: f64, what: &str| {
             crate::sim::check_time_step(dt, s.t_final)
                 .map_err(|e| Failure::bad_input(vec![format!("{what}{e}")]))
@@ -168,6 +175,9 @@ pub struct RunRow {
     pub camera: &'static str,
     /// `"flow"`, `"fixed"` or `"monotone"`.
     pub mode: &'static str,
+    /// `"paper"` when the printed law steered (absent for the default, exact law).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub law: Option<&'static str>,
     /// H at the final states.
     #[serde(rename = "final_H")]
     pub final_h: f64,
@@ -339,6 +349,7 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
             case: job.case,
             camera: swarm.camera.name(),
             mode: st.mode.name(),
+            law: (!st.law.is_exact()).then_some(st.law.name()),
             final_h: last.objective,
             initial_h: first.objective,
             covered_fraction: last.covered_area / final_p.region_area,

@@ -37,13 +37,13 @@ impl AgentGradient {
 /// V × q' = wᵀu + uᵀKu with w = (oᵀJMR)ᵀ and K = AᵀJMR (J the cross-product form, R the
 /// quarter turn), for q = c + M·u(φ) and V_k = o_k + A_k·u(φ).
 #[derive(Debug, Clone, Copy)]
-struct Flux {
+pub(super) struct Flux {
     w: [[f64; 2]; 6],
     k: [[[f64; 2]; 2]; 6],
 }
 
 impl Flux {
-    fn of(e: &Ellipse, v: &BoundaryVelocity) -> Self {
+    pub(super) fn of(e: &Ellipse, v: &BoundaryVelocity) -> Self {
         let m = e.matrix();
         // JMR: J = [[0, 1], [−1, 0]], R = [[0, −1], [1, 0]]  ⇒  (JMR)_{ij} as below.
         let jmr = [[m[1][1], -m[1][0]], [-m[0][1], m[0][0]]];
@@ -128,7 +128,7 @@ fn arc_flux_weighted(e: &Ellipse, fl: &Flux, phi1: f64, phi2: f64, d: &dyn Densi
 }
 
 /// The flux over φ₁ → φ₂: closed form for a constant density `rho`, else by quadrature.
-fn flux_over(
+pub(super) fn flux_over(
     e: &Ellipse,
     v: &BoundaryVelocity,
     fl: &Flux,

@@ -7,6 +7,7 @@ pub mod check;
 pub mod density;
 pub mod frame;
 pub mod gradient;
+pub mod gradient_paper;
 pub mod integrals;
 mod invariants;
 pub mod local;
@@ -21,6 +22,7 @@ pub use camera::{AgentLimits, AgentState, BoundaryVelocity, CameraMode, Footprin
 pub use density::{Density, GaussianBump, GaussianMixture, Uniform};
 pub use frame::{Frame, FrameDensity, Shifted};
 pub use gradient::{AgentGradient, gradient, neighbors};
+pub use gradient_paper::{Law, paper_gradient};
 pub use loops::Loop;
 pub use partition::{CommonRegion, Label, Partition};
 pub use quality::{PaperQuality, QualityFunction};

@@ -4,7 +4,7 @@
 
 use super::constraints::{Active, Constraints, Limit, saturate};
 use super::events::Signature;
-use crate::coverage::{AgentState, Partition, Swarm, gradient};
+use crate::coverage::{AgentState, Law, Partition, Swarm};
 use crate::kernel::{ConicKernel, Counters, Kernel};
 
 /// One evaluation of the field at a state.
@@ -31,6 +31,7 @@ pub(crate) struct Field {
     swarm: Swarm,
     constraints: Constraints,
     gains: [f64; 6],
+    law: Law,
     kernel: Kernel,
     /// Evaluations of the full field (partition, H and gradient).
     pub evaluations: usize,
@@ -40,14 +41,15 @@ pub(crate) struct Field {
 
 impl Field {
     /// The field of `swarm` with gains `[K_q, K_z, K_θ, K_h, K_δ]` (zero for the inputs its camera
-    /// lacks).
-    pub fn new(swarm: &Swarm, gains: &[f64; 5]) -> Self {
+    /// lacks), steering with the gradient of `law`.
+    pub fn new(swarm: &Swarm, gains: &[f64; 5], law: Law) -> Self {
         let active = swarm.camera.active();
         let k = [gains[0], gains[0], gains[1], gains[2], gains[3], gains[4]];
         Field {
             swarm: swarm.clone(),
             constraints: Constraints::new(&swarm.region),
             gains: std::array::from_fn(|c| if active[c] { k[c] } else { 0.0 }),
+            law,
             kernel: Kernel::new(),
             evaluations: 0,
             partitions: 0,
@@ -108,7 +110,7 @@ impl Field {
         let x = self.saturate(x);
         let swarm = self.at(&x);
         let p = Partition::new(&swarm, &self.kernel);
-        let u: Vec<f64> = gradient(&p, &swarm)
+        let u: Vec<f64> = self.law.gradient(&p, &swarm)
             .iter()
             .flat_map(|g| std::array::from_fn::<f64, 6, _>(|c| self.gains[c] * g.value[c]))
             .collect();

@@ -306,7 +306,7 @@ pub(crate) fn integrate(
     accept: &mut dyn Acceptance,
     progress: &mut dyn FnMut(f64),
 ) -> Run {
-    let mut field = Field::new(swarm, &settings.gains);
+    let mut field = Field::new(swarm, &settings.gains, settings.law);
     let x0 = field.saturate(&flatten(swarm));
     let cur = field.eval(&x0, &[]);
     let mut it = Integrator {

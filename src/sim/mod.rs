@@ -27,7 +27,7 @@ mod stepping;
 
 pub use constraints::{effective_velocity, project_to_region};
 
-use crate::coverage::{AgentState, Swarm};
+use crate::coverage::{AgentState, Law, Swarm};
 use crate::kernel::Counters;
 use serde::Serialize;
 
@@ -75,6 +75,8 @@ pub struct Settings {
     pub rtol: f64,
     /// Absolute tolerance of the flow's local error control.
     pub atol: f64,
+    /// The gradient the control law uses: the exact ∂H, or the paper's printed formulas.
+    pub law: Law,
 }
 
 /// The flow's default relative tolerance.
@@ -125,6 +127,7 @@ impl Settings {
             max_steps: 50 * nominal + 1000,
             rtol: DEFAULT_RTOL,
             atol: DEFAULT_ATOL,
+            law: s.law,
         }
     }
 }

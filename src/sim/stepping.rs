@@ -4,7 +4,7 @@
 
 use super::constraints::{advance_agent, effective_velocity};
 use super::{Acceptance, Mode, Proposal, Run, Settings, Stats, Step, Stop};
-use crate::coverage::{AgentState, Partition, Swarm, gradient};
+use crate::coverage::{AgentState, Law, Partition, Swarm};
 use crate::kernel::{ConicKernel, Kernel};
 
 /// Every agent's state after moving with velocity `u` for `alpha`, saturated.
@@ -16,11 +16,12 @@ fn advance(swarm: &Swarm, u: &[[f64; 6]], alpha: f64) -> Swarm {
     s
 }
 
-/// The control input u = K·∇H of every agent, zero for inputs its camera mode lacks.
-fn control(swarm: &Swarm, p: &Partition, gains: &[f64; 5]) -> Vec<[f64; 6]> {
+/// The control input u = K·∇H of every agent (∇H as `law` computes it), zero for inputs its
+/// camera mode lacks.
+fn control(swarm: &Swarm, p: &Partition, gains: &[f64; 5], law: Law) -> Vec<[f64; 6]> {
     let active = swarm.camera.active();
     let k = [gains[0], gains[0], gains[1], gains[2], gains[3], gains[4]];
-    gradient(p, swarm)
+    law.gradient(p, swarm)
         .iter()
         .map(|g| std::array::from_fn(|c| if active[c] { k[c] * g.value[c] } else { 0.0 }))
         .collect()
@@ -50,7 +51,7 @@ pub(crate) fn step(
     };
     let mut t = 0.0;
     let stop = loop {
-        let u = control(&current, &part, &settings.gains);
+        let u = control(&current, &part, &settings.gains, settings.law);
         stats.evaluations += 1;
         let still = effective_velocity(&current, &u, settings.dt)
             .iter()
