@@ -5,6 +5,7 @@
 pub mod arrangement;
 pub mod bench;
 pub mod check_gradient;
+pub mod compare_models;
 pub mod eval;
 pub mod job;
 pub mod reproduce;
@@ -55,6 +56,10 @@ pub enum Command {
     /// Run the paper's two case studies with PTZ and with downward-facing cameras, write each
     /// run's files and the H(t) figures, and print a table of the results.
     Reproduce(reproduce::ReproduceArgs),
+    /// Run both case studies under each combination of camera model and control law (the
+    /// paper's model with its printed law, as the authors did; with the exact law; ...) and
+    /// write a table of final H, area claimed and truly guaranteed, steps and stop reason.
+    CompareModels(compare_models::CompareModelsArgs),
     /// Time the kernel, the arrangement, the full control step and the paper's polygon method
     /// (medians, about 10 s in release); `--json` for scripts.
     Bench(bench::BenchArgs),
@@ -235,6 +240,7 @@ pub fn run() -> i32 {
         Command::CheckGradient(args) => check_gradient::run(args),
         Command::Simulate(args) => simulate::run(args),
         Command::Reproduce(args) => reproduce::run(args),
+        Command::CompareModels(args) => compare_models::run(args),
         Command::Bench(args) => bench::run(args),
     };
     match result {

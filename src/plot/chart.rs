@@ -131,34 +131,20 @@ pub fn line_chart(series: &[Series], x_label: &str, y_label: &str) -> Result<Str
         ticks(lo, hi)
     };
     let [x0, x1] = [xs[0].0, xs[xs.len() - 1].0];
-    let [y0, y1] = [ys[0].0, ys[ys.len() - 1].0];
     let [left, bottom, right, top] = PLOT;
-    // Halved so that neither difference overflows, whatever the range.
-    let fraction = |v: f64, a: f64, b: f64| (0.5 * v - 0.5 * a) / (0.5 * b - 0.5 * a);
     let px = |x: f64| left + fraction(x, x0, x1) * (right - left);
-    let py = |y: f64| bottom + fraction(y, y0, y1) * (top - bottom);
-
-    // A world box in pixels (y up) 20 px smaller than the chart: the canvas adds a 10 px margin.
-    let mut c = SvgCanvas::new([0.0, 0.0, SIZE_PX[0] - 20.0, SIZE_PX[1] - 20.0], SIZE_PX[0])?;
+    let py = y_scale(&ys);
+    let mut c = framed()?;
     let axis = Style::stroke("black", 1.0);
-    let frame = [[left, bottom], [right, bottom], [right, top], [left, top]];
-    c.polygon(&frame, &axis);
     for (x, text) in &xs {
         let at = px(*x);
         c.polyline(&[[at, bottom], [at, bottom - TICK_PX]], &axis);
         let base = [at, bottom - TICK_PX - FONT_PX];
         c.text_anchored(base, FONT_PX, text, Anchor::Middle);
     }
-    for (y, text) in &ys {
-        let at = py(*y);
-        c.polyline(&[[left, at], [left - TICK_PX, at]], &axis);
-        let base = [left - TICK_PX - 3.0, at - FONT_PX / 3.0];
-        c.text_anchored(base, FONT_PX, text, Anchor::End);
-    }
+    y_axis(&mut c, &ys, &py, y_label);
     let x_axis_label = [(left + right) / 2.0, bottom - TICK_PX - 2.5 * FONT_PX];
     c.text_anchored(x_axis_label, FONT_PX, x_label, Anchor::Middle);
-    let y_axis_label = [left - 60.0, (bottom + top) / 2.0 - FONT_PX / 3.0];
-    c.text_anchored(y_axis_label, FONT_PX, y_label, Anchor::Middle);
 
     for s in series {
         let line: Vec<[f64; 2]> = s.points.iter().map(|p| [px(p[0]), py(p[1])]).collect();
@@ -167,16 +153,126 @@ pub fn line_chart(series: &[Series], x_label: &str, y_label: &str) -> Result<Str
     // The legend, right to left: each label ends where the next sample begins.
     let (baseline, mut end) = (top + 15.0, right);
     for s in series.iter().rev() {
-        c.text_anchored([end, baseline], FONT_PX, s.label, Anchor::End);
-        // About 0.6 em per character of a sans-serif font.
-        let text_px = 0.6 * FONT_PX * s.label.chars().count() as f64;
-        let sample_end = end - text_px - 6.0;
+        let sample_end = legend_label(&mut c, [end, baseline], s.label);
         let middle = baseline + FONT_PX / 3.0;
         c.polyline(
             &[[sample_end - 30.0, middle], [sample_end, middle]],
             &s.style,
         );
         end = sample_end - 30.0 - 20.0;
+    }
+    Ok(c.finish())
+}
+
+/// `(v − a)/(b − a)`, halved first so that neither difference overflows, whatever the range.
+fn fraction(v: f64, a: f64, b: f64) -> f64 {
+    (0.5 * v - 0.5 * a) / (0.5 * b - 0.5 * a)
+}
+
+/// The pixel height of `y` on an axis with ticks `ys`.
+fn y_scale(ys: &[(f64, String)]) -> impl Fn(f64) -> f64 {
+    let [y0, y1] = [ys[0].0, ys[ys.len() - 1].0];
+    let [_, bottom, _, top] = PLOT;
+    move |y| bottom + fraction(y, y0, y1) * (top - bottom)
+}
+
+/// A chart's canvas with the plot area framed: a world box in pixels (y up) 20 px smaller than
+/// the chart, since the canvas adds a 10 px margin.
+fn framed() -> Result<SvgCanvas, PlotError> {
+    let mut c = SvgCanvas::new([0.0, 0.0, SIZE_PX[0] - 20.0, SIZE_PX[1] - 20.0], SIZE_PX[0])?;
+    let [left, bottom, right, top] = PLOT;
+    let frame = [[left, bottom], [right, bottom], [right, top], [left, top]];
+    c.polygon(&frame, &Style::stroke("black", 1.0));
+    Ok(c)
+}
+
+/// The y axis: ticks `ys` at heights `py`, their numbers and the axis label.
+fn y_axis(c: &mut SvgCanvas, ys: &[(f64, String)], py: &dyn Fn(f64) -> f64, y_label: &str) {
+    let [left, bottom, _, top] = PLOT;
+    let axis = Style::stroke("black", 1.0);
+    for (y, text) in ys {
+        let at = py(*y);
+        c.polyline(&[[left, at], [left - TICK_PX, at]], &axis);
+        let base = [left - TICK_PX - 3.0, at - FONT_PX / 3.0];
+        c.text_anchored(base, FONT_PX, text, Anchor::End);
+    }
+    let y_axis_label = [left - 60.0, (bottom + top) / 2.0 - FONT_PX / 3.0];
+    c.text_anchored(y_axis_label, FONT_PX, y_label, Anchor::Middle);
+}
+
+/// A legend entry's label ending at `at`; returns where its 30 px sample ends, 6 px before it
+/// (about 0.6 em per character of a sans-serif font).
+fn legend_label(c: &mut SvgCanvas, at: [f64; 2], label: &str) -> f64 {
+    c.text_anchored(at, FONT_PX, label, Anchor::End);
+    at[0] - 0.6 * FONT_PX * label.chars().count() as f64 - 6.0
+}
+
+/// One series of bars: its legend label, one value per group, and its fill.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Bars<'a> {
+    /// The legend's text.
+    pub label: &'a str,
+    /// One value per group, in the groups' order.
+    pub values: &'a [f64],
+    /// Fill (and stroke) of the bars.
+    pub style: Style,
+}
+
+/// A grouped bar chart: for each of `groups` (named under the x axis), one bar per series side
+/// by side, rising from 0 (or falling, for a negative value); ticks and `y_label` on the y axis
+/// and the legend, one entry per line, in the plot's upper-left corner. Fails if there is no
+/// value, one is not finite, or a series has not one value per group.
+///
+/// ```
+/// use ptzcov::plot::{Style, chart::{Bars, bar_chart}};
+/// let (a, b) = ([0.6, 0.9], [0.5, 0.7]);
+/// let series = [
+///     Bars { label: "paper", values: &a, style: Style::fill("grey") },
+///     Bars { label: "exact", values: &b, style: Style::fill("black") },
+/// ];
+/// let svg = bar_chart(&["I", "II"], &series, "area").unwrap();
+/// assert_eq!(svg.matches("<polygon").count(), 1 + 4 + 2); // frame, bars, legend swatches
+/// assert!(svg.contains(">II</text>") && svg.contains(">exact</text>"));
+/// ```
+pub fn bar_chart(groups: &[&str], series: &[Bars], y_label: &str) -> Result<String, PlotError> {
+    if let Some(s) = series.iter().find(|s| s.values.len() != groups.len()) {
+        return Err(PlotError::new(format!(
+            "the series {} has {} values for {} groups",
+            s.label,
+            s.values.len(),
+            groups.len()
+        )));
+    }
+    let values = series.iter().flat_map(|s| s.values.iter().copied());
+    let [lo, hi] = range(values.chain([0.0]))?;
+    if series.is_empty() || groups.is_empty() {
+        return Err(PlotError::new("no bars to plot"));
+    }
+    // Headroom above the bars for the legend's lines.
+    let ys = ticks(lo, hi + 0.09 * series.len() as f64 * hi.abs());
+    let py = y_scale(&ys);
+    let mut c = framed()?;
+    y_axis(&mut c, &ys, &py, y_label);
+    let [left, bottom, right, top] = PLOT;
+    let group_px = (right - left) / groups.len() as f64;
+    let bar_px = 0.8 * group_px / series.len() as f64;
+    for (g, name) in groups.iter().enumerate() {
+        let start = left + (g as f64 + 0.1) * group_px;
+        for (k, s) in series.iter().enumerate() {
+            let (x0, x1) = (start + k as f64 * bar_px, start + (k as f64 + 0.9) * bar_px);
+            let (y0, y1) = (py(0.0), py(s.values[g]));
+            c.polygon(&[[x0, y0], [x1, y0], [x1, y1], [x0, y1]], &s.style);
+        }
+        let label = [left + (g as f64 + 0.5) * group_px, bottom - TICK_PX - FONT_PX];
+        c.text_anchored(label, FONT_PX, name, Anchor::Middle);
+    }
+    for (k, s) in series.iter().enumerate() {
+        let baseline = top - (k as f64 + 1.5) * (FONT_PX + 4.0);
+        let swatch = [left + 10.0, left + 22.0];
+        let [y0, y1] = [baseline, baseline + FONT_PX * 0.8];
+        let corners = [[swatch[0], y0], [swatch[1], y0], [swatch[1], y1], [swatch[0], y1]];
+        c.polygon(&corners, &s.style);
+        c.text_anchored([swatch[1] + 6.0, baseline], FONT_PX, s.label, Anchor::Start);
     }
     Ok(c.finish())
 }
