@@ -41,7 +41,10 @@ fn paper_law_equals_the_exact_gradient_without_uncertainty_or_ties() {
         for i in 0..s.agents.len() {
             for k in 0..6 {
                 let (e, g) = (exact[i].value[k], paper[i].value[k]);
-                assert!(close(e, g, 1e-12), "seed {seed} agent {i} state {k}: {e} vs {g}");
+                assert!(
+                    close(e, g, 1e-12),
+                    "seed {seed} agent {i} state {k}: {e} vs {g}"
+                );
                 nonzero += usize::from(e.abs() > 1e-6);
             }
         }
@@ -79,7 +82,11 @@ fn paper_law_differs_from_the_exact_gradient_in_z_by_the_scaled_jacobian() {
         let f = s.agents[0].footprint();
         let (r, z) = (limits.r, state.z);
         let expected = p.quality()[0] * PI * r * (f.a + f.b - 2.0 * r) / z;
-        assert!(close(e[2] - g[2], expected, 1e-9), "{} vs {expected}", e[2] - g[2]);
+        assert!(
+            close(e[2] - g[2], expected, 1e-9),
+            "{} vs {expected}",
+            e[2] - g[2]
+        );
     }
 }
 
@@ -118,7 +125,7 @@ fn paper_law_drops_exactly_the_arcs_bordering_common_regions() {
     let Curve::Ellipse(e) = arr.curves()[c].curve() else {
         unreachable!()
     };
-    let vel = printed_velocity(&s.agents[0].state, limits.r);
+    let vel = printed_velocity(&s, 0);
     let mut missing = [0.0; 6];
     for &ed in arr.curves()[c].edges() {
         if let (Label::Cell(0), Label::Common(l)) = (p.sides()[ed][0], p.sides()[ed][1]) {
@@ -132,7 +139,11 @@ fn paper_law_drops_exactly_the_arcs_bordering_common_regions() {
     assert!(missing[0].abs() > 1e-3, "nothing missing in x");
     for k in [0, 1, 3] {
         let want = exact.value[k] - missing[k];
-        assert!(close(paper.value[k], want, 1e-12), "state {k}: {} vs {want}", paper.value[k]);
+        assert!(
+            close(paper.value[k], want, 1e-12),
+            "state {k}: {} vs {want}",
+            paper.value[k]
+        );
     }
 }
 
@@ -210,7 +221,10 @@ fn check_gradient_with_the_paper_law_fails_on_the_case_studies() {
             assert!(err > 0.1, "{name}: {err}");
         }
         let exact = json(&success(&["check-gradient", p, "--law", "exact", "--json"]));
-        assert_eq!((exact["law"].as_str(), exact["failures"].as_u64()), (Some("exact"), Some(0)));
+        assert_eq!(
+            (exact["law"].as_str(), exact["failures"].as_u64()),
+            (Some("exact"), Some(0))
+        );
 
         let mut v = json(&std::fs::read_to_string(&path).unwrap());
         v["simulation"]["law"] = "paper".into();
@@ -286,7 +300,11 @@ fn monotone_paper_law_never_decreases_h() {
     };
     let run = ptzcov::simulate(&sc.swarm, &settings, &mut |_| {});
     assert!(run.steps.len() > 2);
-    assert!(run.steps.windows(2).all(|w| w[1].objective >= w[0].objective));
+    assert!(
+        run.steps
+            .windows(2)
+            .all(|w| w[1].objective >= w[0].objective)
+    );
 }
 
 /// `compare-models` with a short horizon: the same bytes twice (files and stdout), every
@@ -297,7 +315,13 @@ fn compare_models_is_deterministic_and_checks_its_flags() {
     let mut outputs = Vec::new();
     for k in 0..2 {
         let out = dir.join(format!("run{k}"));
-        let args = ["compare-models", "--out", out.to_str().unwrap(), "--t-final", "0.3"];
+        let args = [
+            "compare-models",
+            "--out",
+            out.to_str().unwrap(),
+            "--t-final",
+            "0.3",
+        ];
         let stdout = success(&args);
         let files: Vec<Vec<u8>> = ["compare-models.json", "compare-models.svg"]
             .iter()
@@ -311,6 +335,19 @@ fn compare_models_is_deterministic_and_checks_its_flags() {
     let n = report["combinations"].as_array().unwrap().len();
     assert_eq!(rows.len(), 2 * n);
     assert!(rows.iter().all(|r| r["stop"] == "final_time"));
+    // Measured with the truly guaranteed regions whatever steered: equal to the claim for the
+    // exact footprint's inscribed regions, below it for eq. (9)'s (the tilts are not 0 yet).
+    for r in rows {
+        let (claimed, truly) = (
+            r["claimed_area"].as_f64().unwrap(),
+            r["guaranteed_area"].as_f64().unwrap(),
+        );
+        match r["model"].as_str().unwrap() {
+            "exact+inscribed" => assert_eq!(claimed, truly),
+            "paper+paper" => assert!(claimed > truly + 1e-3, "{r}"),
+            _ => assert!(claimed > truly, "{r}"),
+        }
+    }
     assert_eq!(outputs[0].0.lines().count(), 1 + 2 * n);
     let target = dir.join("bad");
     let t = target.to_str().unwrap();

@@ -5,7 +5,7 @@
 use super::Failure;
 use super::job::{self, ModeArg};
 use super::reproduce::CASES;
-use crate::coverage::{Law, Partition};
+use crate::coverage::{AgentState, FootprintModel, GuaranteedModel, Law, Model, Partition, Swarm};
 use crate::kernel::Kernel;
 use crate::plot::Style;
 use crate::plot::chart::{Bars, bar_chart};
@@ -37,24 +37,56 @@ pub struct CompareModelsArgs {
 /// One way to run a case study: the model that steers and the law it steers with.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Combination {
-    /// Short name, e.g. `paper+paper-law`.
+    /// Short name: `<footprint>+<guaranteed>/<law>`.
     pub name: &'static str,
     /// What it is, in words.
     pub description: &'static str,
+    /// The footprint and guaranteed region the controller sees.
+    pub model: Model,
     /// The gradient the controller uses.
     pub law: Law,
 }
 
+/// The paper's model.
+const PAPER: Model = Model {
+    footprint: FootprintModel::Paper,
+    guaranteed: GuaranteedModel::Paper,
+};
+
+/// The model whose guaranteed region is truly guaranteed: the exact footprint (the view cone's
+/// section) and the largest ellipse E′ with E′ ⊕ D_r inside it.
+pub const TRULY: Model = Model {
+    footprint: FootprintModel::Exact,
+    guaranteed: GuaranteedModel::Inscribed,
+};
+
 /// The combinations compared, in table order.
-pub const COMBINATIONS: [Combination; 2] = [
+pub const COMBINATIONS: [Combination; 4] = [
     Combination {
-        name: "paper/paper-law",
-        description: "the paper's model and its printed law, as the authors ran it",
+        name: "paper+paper/paper-law",
+        description: "eqs. (5) and (9) steered by the printed law (eqs. 18-27), as the authors ran it",
+        model: PAPER,
         law: Law::Paper,
     },
     Combination {
-        name: "paper/exact-law",
-        description: "the paper's model steered by the exact gradient",
+        name: "paper+paper/exact-law",
+        description: "eqs. (5) and (9) steered by the exact gradient",
+        model: PAPER,
+        law: Law::Exact,
+    },
+    Combination {
+        name: "paper+inscribed/exact-law",
+        description: "eq. (5)'s footprint with the inscribed guaranteed region, exact gradient",
+        model: Model {
+            footprint: FootprintModel::Paper,
+            guaranteed: GuaranteedModel::Inscribed,
+        },
+        law: Law::Exact,
+    },
+    Combination {
+        name: "exact+inscribed/exact-law",
+        description: "the exact footprint with the inscribed guaranteed region, exact gradient",
+        model: TRULY,
         law: Law::Exact,
     },
 ];
@@ -66,6 +98,8 @@ pub struct Row {
     pub case: &'static str,
     /// The combination's name.
     pub combination: &'static str,
+    /// The steering model, `"<footprint>+<guaranteed>"`.
+    pub model: String,
     /// The law that steered: `"paper"` or `"exact"`.
     pub law: &'static str,
     /// H at the initial states, under the steering model.
@@ -76,6 +110,12 @@ pub struct Row {
     pub final_h: f64,
     /// |Ω ∖ O| at the final states under the steering model: what it calls guaranteed.
     pub claimed_area: f64,
+    /// The area of Ω truly guaranteed to be covered at the final states: the union of the
+    /// inscribed regions of the exact footprints, ∩ Ω ([`TRULY`]).
+    pub guaranteed_area: f64,
+    /// H at the final states measured with [`TRULY`]'s regions.
+    #[serde(rename = "guaranteed_H")]
+    pub guaranteed_h: f64,
     /// Accepted steps.
     pub steps: usize,
     /// Why the run stopped: `final_time`, `converged`, `no_ascent` or `step_limit`.
@@ -120,9 +160,30 @@ fn stop_name(stop: Stop) -> &'static str {
     }
 }
 
+/// `swarm` at `states`, measured with the truly guaranteed regions ([`TRULY`]).
+fn measured(swarm: &Swarm, states: &[AgentState]) -> Swarm {
+    let mut s = Swarm {
+        model: TRULY,
+        ..swarm.clone()
+    };
+    for (a, st) in s.agents.iter_mut().zip(states) {
+        a.state = *st;
+    }
+    s
+}
+
 /// Runs case `case` of `scenario` under `c`, stepping in `mode` to `t_final`.
-fn run_case(case: &'static str, scenario: &Scenario, c: &Combination, mode: Mode, t_final: f64) -> Row {
-    let swarm = &scenario.swarm;
+fn run_case(
+    case: &'static str,
+    scenario: &Scenario,
+    c: &Combination,
+    mode: Mode,
+    t_final: f64,
+) -> Row {
+    let swarm = &Swarm {
+        model: c.model,
+        ..scenario.swarm.clone()
+    };
     let settings = Settings {
         t_final,
         law: c.law,
@@ -130,10 +191,14 @@ fn run_case(case: &'static str, scenario: &Scenario, c: &Combination, mode: Mode
     };
     let run = simulate(swarm, &settings, &mut |_| {});
     let (first, last) = (&run.steps[0], &run.steps[run.steps.len() - 1]);
+    let truly = Partition::new(&measured(swarm, &last.states), &Kernel::new());
     Row {
         case,
         combination: c.name,
+        model: c.model.name(),
         law: c.law.name(),
+        guaranteed_area: truly.covered_area(),
+        guaranteed_h: truly.objective(),
         initial_h: first.objective,
         final_h: last.objective,
         claimed_area: last.covered_area,
@@ -146,18 +211,30 @@ fn run_case(case: &'static str, scenario: &Scenario, c: &Combination, mode: Mode
 /// The aligned table of `report`.
 pub fn table(report: &Report) -> String {
     let mut out = format!(
-        "{:<4}  {:<16}  {:>10}  {:>10}  {:>9}  {:>6}  {:<10}  {:>8}\n",
-        "case", "combination", "initial H", "final H", "claimed %", "steps", "stop", "t (s)"
+        "{:<4}  {:<25}  {:>9}  {:>9}  {:>10}  {:>9}  {:>12}  {:>6}  {:<10}  {:>7}\n",
+        "case",
+        "combination",
+        "initial H",
+        "final H",
+        "claimed %",
+        "truly %",
+        "H (truly)",
+        "steps",
+        "stop",
+        "t (s)"
     );
     for r in &report.rows {
+        let pct = |area: f64| 100.0 * area / report.region_area;
         let _ = writeln!(
             out,
-            "{:<4}  {:<16}  {:>10.6}  {:>10.6}  {:>9.2}  {:>6}  {:<10}  {:>8.2}",
+            "{:<4}  {:<25}  {:>9.6}  {:>9.6}  {:>10.2}  {:>9.2}  {:>12.6}  {:>6}  {:<10}  {:>7.2}",
             r.case,
             r.combination,
             r.initial_h,
             r.final_h,
-            100.0 * r.claimed_area / report.region_area,
+            pct(r.claimed_area),
+            pct(r.guaranteed_area),
+            r.guaranteed_h,
             r.steps,
             r.stop,
             r.end_time
@@ -166,16 +243,21 @@ pub fn table(report: &Report) -> String {
     out
 }
 
-/// The figure: per case, the final H of each combination.
+/// The figure: per case, the area of Ω each combination's final regions claim and the area
+/// truly guaranteed, in % of Ω, one bar per combination.
 fn figure(report: &Report) -> Result<Vec<u8>, Failure> {
-    let n = COMBINATIONS.len();
-    let values: Vec<Vec<f64>> = (0..n)
-        .map(|k| {
+    let pct = |a: f64| 100.0 * a / report.region_area;
+    let values: Vec<Vec<f64>> = COMBINATIONS
+        .iter()
+        .map(|c| {
             CASES
                 .iter()
-                .map(|(case, _)| {
-                    let row = report.rows.iter().filter(|r| r.case == *case).nth(k);
-                    row.map_or(0.0, |r| r.final_h)
+                .flat_map(|(case, _)| {
+                    let row = report
+                        .rows
+                        .iter()
+                        .find(|r| r.case == *case && r.combination == c.name);
+                    row.map_or([0.0; 2], |r| [pct(r.claimed_area), pct(r.guaranteed_area)])
                 })
                 .collect()
         })
@@ -191,8 +273,9 @@ fn figure(report: &Report) -> Result<Vec<u8>, Failure> {
             style: Style::stroke("black", 0.5).filled(fill),
         })
         .collect();
-    let groups: Vec<&str> = CASES.iter().map(|(case, _)| *case).collect();
-    Ok(super::drawn(bar_chart(&groups, &series, "final H"))?.into_bytes())
+    let groups = ["I: claimed", "I: truly", "II: claimed", "II: truly"];
+    let chart = bar_chart(&groups, &series, "% of Ω");
+    Ok(super::drawn(chart)?.into_bytes())
 }
 
 /// Loads both case studies, or fails with every problem of both files.
@@ -203,7 +286,11 @@ fn cases(data: &Path) -> Result<Vec<Scenario>, Failure> {
         let path = data.join(name);
         match crate::io::load_scenario(&path) {
             Ok(s) => out.push(s),
-            Err(e) => problems.extend(e.problems.iter().map(|p| format!("{}: {p}", path.display()))),
+            Err(e) => problems.extend(
+                e.problems
+                    .iter()
+                    .map(|p| format!("{}: {p}", path.display())),
+            ),
         }
     }
     if problems.is_empty() {

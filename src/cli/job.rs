@@ -173,6 +173,10 @@ pub struct RunRow {
     pub case: Option<&'static str>,
     /// `"ptz"` or `"downward"`.
     pub camera: &'static str,
+    /// The footprint and guaranteed-region model, e.g. `"exact+inscribed"`; absent for the
+    /// paper's.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub model: Option<String>,
     /// `"flow"`, `"fixed"` or `"monotone"`.
     pub mode: &'static str,
     /// `"paper"` when the printed law steered (absent for the default, exact law).
@@ -348,6 +352,7 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
         run: RunRow {
             case: job.case,
             camera: swarm.camera.name(),
+            model: (!swarm.model.is_paper()).then(|| swarm.model.name()),
             mode: st.mode.name(),
             law: (!st.law.is_exact()).then_some(st.law.name()),
             final_h: last.objective,

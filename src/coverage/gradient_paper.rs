@@ -16,7 +16,7 @@
 //! Where none of them applies the two laws are equal: with r = 0, no common region and no
 //! region at the threshold r = min(a, b), [`paper_gradient`] is [`super::gradient()`].
 
-use super::camera::{AgentState, BoundaryVelocity, Footprint};
+use super::camera::BoundaryVelocity;
 use super::density::Density;
 use super::gradient::{AgentGradient, Flux, flux_over, gradient};
 use super::partition::{Label, Partition};
@@ -65,17 +65,18 @@ impl Law {
     }
 }
 
-/// The Jacobians of eqs. (23)–(27) on ∂C_i^gs as the printed law evaluates them: those of
-/// [`BoundaryVelocity`] except the altitude's, v_i^i = (q − q_i)/z, which scales the guaranteed
-/// ellipse R(θ)·diag(a − r, b − r) with z (its centre offset w·z·T_s does scale so; its
-/// semi-axes do not, since r does not).
-pub fn printed_velocity(s: &AgentState, r: f64) -> BoundaryVelocity {
-    let mut v = BoundaryVelocity::of(s, r);
-    let [ga, gb] = Footprint::of(s).guaranteed_axes(r);
-    let (sin, cos) = s.theta.sin_cos();
-    let (sa, sb) = (ga / s.z, gb / s.z);
-    // R(θ)·diag((a − r)/z, (b − r)/z).
-    v.matrix[2] = [[cos * sa, -sin * sb], [sin * sa, cos * sb]];
+/// The Jacobians of eqs. (23)–(27) on ∂C_i^gs of agent `i` as the printed law evaluates them:
+/// those of the swarm's model ([`Swarm::boundary_velocity`]) except the altitude's matrix,
+/// which scales the guaranteed ellipse R(θ)·diag(a′, b′) with z, R(θ)·diag(a′/z, b′/z) (for
+/// eq. 9, ∂(a − r)/∂z = (a − r)/z; the centre offset w·z·T_s does scale so, and is kept).
+pub fn printed_velocity(swarm: &Swarm, i: usize) -> BoundaryVelocity {
+    let mut v = swarm.boundary_velocity(i);
+    if let Some([ga, gb]) = swarm.guaranteed_axes(i) {
+        let s = &swarm.agents[i].state;
+        let (sin, cos) = s.theta.sin_cos();
+        let (sa, sb) = (ga / s.z, gb / s.z);
+        v.matrix[2] = [[cos * sa, -sin * sb], [sin * sa, cos * sb]];
+    }
     v
 }
 
@@ -101,8 +102,7 @@ pub fn paper_gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                 let Curve::Ellipse(e) = arr.curves[c].curve else {
                     unreachable!("agents own ellipses")
                 };
-                let agent = &swarm.agents[i];
-                let vel = printed_velocity(&agent.state, agent.limits.r);
+                let vel = printed_velocity(swarm, i);
                 let fl = Flux::of(&e, &vel);
                 let fi = p.quality[i];
                 for &ed in &arr.curves[c].edges {

@@ -263,14 +263,22 @@ pub fn bar_chart(groups: &[&str], series: &[Bars], y_label: &str) -> Result<Stri
             let (y0, y1) = (py(0.0), py(s.values[g]));
             c.polygon(&[[x0, y0], [x1, y0], [x1, y1], [x0, y1]], &s.style);
         }
-        let label = [left + (g as f64 + 0.5) * group_px, bottom - TICK_PX - FONT_PX];
+        let label = [
+            left + (g as f64 + 0.5) * group_px,
+            bottom - TICK_PX - FONT_PX,
+        ];
         c.text_anchored(label, FONT_PX, name, Anchor::Middle);
     }
     for (k, s) in series.iter().enumerate() {
         let baseline = top - (k as f64 + 1.5) * (FONT_PX + 4.0);
         let swatch = [left + 10.0, left + 22.0];
         let [y0, y1] = [baseline, baseline + FONT_PX * 0.8];
-        let corners = [[swatch[0], y0], [swatch[1], y0], [swatch[1], y1], [swatch[0], y1]];
+        let corners = [
+            [swatch[0], y0],
+            [swatch[1], y0],
+            [swatch[1], y1],
+            [swatch[0], y1],
+        ];
         c.polygon(&corners, &s.style);
         c.text_anchored([swatch[1] + 6.0, baseline], FONT_PX, s.label, Anchor::Start);
     }

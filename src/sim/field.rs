@@ -110,7 +110,9 @@ impl Field {
         let x = self.saturate(x);
         let swarm = self.at(&x);
         let p = Partition::new(&swarm, &self.kernel);
-        let u: Vec<f64> = self.law.gradient(&p, &swarm)
+        let u: Vec<f64> = self
+            .law
+            .gradient(&p, &swarm)
             .iter()
             .flat_map(|g| std::array::from_fn::<f64, 6, _>(|c| self.gains[c] * g.value[c]))
             .collect();
