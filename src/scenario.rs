@@ -22,8 +22,7 @@ mod text;
 mod validate;
 
 use crate::coverage::{
-    AgentLimits, AgentState, CameraMode, FootprintModel, GuaranteedModel, Law, Model,
-    STATE_NAMES,
+    AgentLimits, AgentState, CameraMode, FootprintModel, GuaranteedModel, Law, Model, STATE_NAMES,
 };
 use serde::{Deserialize, Serialize};
 

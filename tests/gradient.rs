@@ -9,7 +9,9 @@
 
 mod common;
 
-use common::{Rng, along, near_tangent_swarm, paper_limits, paper_region, random_swarm};
+use common::{
+    Rng, along, common_region_swarm, near_tangent_swarm, paper_limits, paper_region, random_swarm,
+};
 use ptzcov::arrangement::Placement;
 use ptzcov::coverage::check::{check_gradient, richardson};
 use ptzcov::coverage::gradient::arc_flux;
@@ -17,7 +19,7 @@ use ptzcov::coverage::integrals::ArcSpan;
 use ptzcov::coverage::local::{local_view, local_views};
 use ptzcov::coverage::{
     Agent, AgentState, BoundaryVelocity, CameraMode, GaussianBump, GaussianMixture, Label,
-    Partition, Swarm, gradient,
+    Partition, Swarm, gradient, paper_gradient,
 };
 use ptzcov::kernel::{Curve, Kernel};
 use std::sync::Arc;
@@ -263,56 +265,13 @@ fn distributed_equals_centralized() {
 /// of two other agents is missing, though it moves with agent i.
 #[test]
 fn paper_formula_misses_arcs_bordering_common_regions() {
-    let limits = paper_limits(0.05);
-    let j = AgentState {
-        x: 1.0,
-        y: 1.0,
-        z: 1.2,
-        theta: 0.0,
-        h: 0.0,
-        delta: 0.45,
-    };
-    let k = AgentState {
-        x: 1.4,
-        y: 1.0,
-        ..j
-    };
-    let i = AgentState {
-        x: 1.2,
-        y: 1.35,
-        z: 0.6,
-        theta: 0.5,
-        h: 0.1,
-        delta: 0.4,
-    };
-    let s = Swarm::new(
-        paper_region(),
-        [i, j, k].map(|state| Agent { state, limits }).to_vec(),
-        CameraMode::Ptz,
-    );
+    let s = common_region_swarm();
     let p = Partition::new(&s, &Kernel::new());
     assert_eq!(p.common().len(), 1, "j and k tie");
-    let g = gradient(&p, &s)[0];
-    // The contribution of agent 0's arcs whose outside is the common region of j and k.
-    let arr = &p.arrangement();
-    let c = p.curve_of_agent()[0].unwrap();
-    let Curve::Ellipse(e) = arr.curves()[c].curve() else {
-        unreachable!()
-    };
-    let vel = BoundaryVelocity::of(&s.agents[0].state, limits.r);
-    let mut missing = [0.0; 6];
-    for &ed in arr.curves()[c].edges() {
-        if let (Label::Cell(0), Label::Common(l)) = (p.sides()[ed][0], p.sides()[ed][1]) {
-            let flux = arc_flux(&e, &vel, &arr.edges()[ed].span());
-            for (m, f) in missing.iter_mut().zip(flux) {
-                *m += (p.quality()[0] - p.common()[l].quality) * f;
-            }
-        }
-    }
-    let f = along(&s, 0, 0);
-    let num = richardson(&f, 1e-3, 0).value;
-    assert_matches(g.value[0], num, "ptzcov's ∂H/∂x");
-    let paper = g.value[0] - missing[0];
+    let num = richardson(&along(&s, 0, 0), 1e-3, 0).value;
+    assert_matches(gradient(&p, &s)[0].value[0], num, "ptzcov's ∂H/∂x");
+    // The printed law (tests/law.rs: exactly these arcs' flux is what it drops).
+    let paper = paper_gradient(&p, &s)[0].value[0];
     assert!(
         (paper - num).abs() > 1e-3 * num.abs().max(1e-3),
         "the paper's formula would match: {paper} vs {num}"

@@ -11,7 +11,7 @@ mod cli;
 mod common;
 
 use cli::{bad_input, data, run, scratch, success};
-use common::{Rng, paper_limits, paper_region, random_swarm};
+use common::{Rng, common_region_swarm, paper_limits, paper_region, random_swarm};
 use ptzcov::coverage::check::check_against;
 use ptzcov::coverage::gradient::arc_flux;
 use ptzcov::coverage::gradient_paper::printed_velocity;
@@ -95,29 +95,7 @@ fn paper_law_differs_from_the_exact_gradient_in_z_by_the_scaled_jacobian() {
 /// gradient in x (no Jacobian or area term differs there).
 #[test]
 fn paper_law_drops_exactly_the_arcs_bordering_common_regions() {
-    let limits = paper_limits(0.05);
-    let j = AgentState {
-        x: 1.0,
-        y: 1.0,
-        z: 1.2,
-        theta: 0.0,
-        h: 0.0,
-        delta: 0.45,
-    };
-    let k = AgentState { x: 1.4, ..j };
-    let i = AgentState {
-        x: 1.2,
-        y: 1.35,
-        z: 0.6,
-        theta: 0.5,
-        h: 0.1,
-        delta: 0.4,
-    };
-    let s = Swarm::new(
-        paper_region(),
-        [i, j, k].map(|state| Agent { state, limits }).to_vec(),
-        CameraMode::Ptz,
-    );
+    let s = common_region_swarm();
     let p = Partition::new(&s, &Kernel::new());
     assert_eq!(p.common().len(), 1, "j and k tie");
     let arr = p.arrangement();

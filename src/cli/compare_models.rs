@@ -10,7 +10,7 @@ use crate::kernel::Kernel;
 use crate::plot::Style;
 use crate::plot::chart::{Bars, bar_chart};
 use crate::scenario::Scenario;
-use crate::sim::{Mode, Settings, Stop, simulate};
+use crate::sim::{Mode, Settings, simulate};
 use clap::Args;
 use serde::Serialize;
 use std::fmt::Write;
@@ -151,15 +151,6 @@ pub struct CombinationInfo {
 /// The files `compare-models` writes.
 pub const FILES: [&str; 2] = ["compare-models.json", "compare-models.svg"];
 
-fn stop_name(stop: Stop) -> &'static str {
-    match stop {
-        Stop::FinalTime => "final_time",
-        Stop::Converged => "converged",
-        Stop::NoAscent => "no_ascent",
-        Stop::StepLimit => "step_limit",
-    }
-}
-
 /// `swarm` at `states`, measured with the truly guaranteed regions ([`TRULY`]).
 fn measured(swarm: &Swarm, states: &[AgentState]) -> Swarm {
     let mut s = Swarm {
@@ -203,7 +194,7 @@ fn run_case(
         final_h: last.objective,
         claimed_area: last.covered_area,
         steps: run.stats.accepted,
-        stop: stop_name(run.stop),
+        stop: job::stop_name(run.stop),
         end_time: last.time,
     }
 }

@@ -262,7 +262,8 @@ pub struct Outcome {
     pub objective: Vec<[f64; 2]>,
 }
 
-fn stop_name(stop: Stop) -> &'static str {
+/// The spelling of `stop` in summaries: `final_time`, `converged`, `no_ascent` or `step_limit`.
+pub(super) fn stop_name(stop: Stop) -> &'static str {
     match stop {
         Stop::FinalTime => "final_time",
         Stop::Converged => "converged",

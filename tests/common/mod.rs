@@ -97,6 +97,31 @@ pub fn near_tangent_swarm(seed: u64, gap: f64, extra: usize) -> Swarm {
 }
 pub mod ellipse_clip;
 
+/// Three agents in the paper's region: agent 0 is better than agents 1 and 2, which tie over a
+/// common region that agent 0 overlaps, so arcs of ∂W_0 border that common region.
+pub fn common_region_swarm() -> Swarm {
+    let limits = paper_limits(0.05);
+    let j = AgentState {
+        x: 1.0,
+        y: 1.0,
+        z: 1.2,
+        theta: 0.0,
+        h: 0.0,
+        delta: 0.45,
+    };
+    let k = AgentState { x: 1.4, ..j };
+    let i = AgentState {
+        x: 1.2,
+        y: 1.35,
+        z: 0.6,
+        theta: 0.5,
+        h: 0.1,
+        delta: 0.4,
+    };
+    let agents = [i, j, k].map(|state| Agent { state, limits });
+    Swarm::new(paper_region(), agents.to_vec(), CameraMode::Ptz)
+}
+
 /// The exact H of a swarm.
 pub fn objective(s: &Swarm) -> f64 {
     Partition::new(s, &Kernel::new()).objective()
