@@ -174,6 +174,7 @@ fn check_gradient_passes_on_the_case_studies() {
                 "components",
                 "events",
                 "failures",
+                "law",
                 "max_relative_error",
                 "rel_tol"
             ]

@@ -42,7 +42,7 @@ pub fn check_gradient_json(
     )?;
     let report = detached(py, || {
         let checks = check_gradient(&scenario.inner.swarm, rel_tol, abs_tol);
-        CheckReport::new(checks, rel_tol, abs_tol)
+        CheckReport::new(checks, rel_tol, abs_tol, ptzcov::coverage::Law::Exact)
     })?;
     serde_json::to_string(&report).map_err(|e| PyRuntimeError::new_err(e.to_string()))
 }
