@@ -366,7 +366,7 @@ fn flag_errors_are_one_line_naming_the_flag_and_the_problem() {
         (&["frob"], "unrecognized subcommand 'frob'"),
         (
             &[],
-            "a command is required: one of eval, arrangement, check-gradient, simulate, reproduce, bench (ptzcov --help lists them)",
+            "a command is required: one of eval, arrangement, check-gradient, simulate, reproduce, compare-models, bench (ptzcov --help lists them)",
         ),
     ];
     for (args, message) in cases {
