@@ -604,6 +604,7 @@ fn eval_needs_an_output_and_help_lists_the_commands() {
             "check-gradient",
             "simulate",
             "reproduce",
+            "compare-models",
             "bench",
             "help"
         ]
