@@ -1,7 +1,7 @@
 //! The gradient as the paper prints it: the control law of the theorem, eqs. (18)–(22), with the
 //! Jacobians u, v, τ, σ, μ of eqs. (23)–(27) as the authors evaluate them. It is kept as an
 //! option (`"law": "paper"`) to show what the printed law does; the controller's default is the
-//! exact gradient of [`super::gradient`]. The two differ in three places
+//! exact gradient of [`super::gradient`](mod@super::gradient). The two differ in three places
 //! (proofs/gradient.md §5):
 //!
 //! 1. the boundary integrals run over `∂W_i ∩ ∂O` (weight f_i) and `∂W_i ∩ ∂W_j` (weight
