@@ -54,6 +54,7 @@ pub fn simulate_files(
         rtol,
         atol,
         output_dt,
+        law: None,
         record: record_steps.then_some(Record::Steps),
         quiet: true,
     };
