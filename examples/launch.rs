@@ -5,7 +5,7 @@
 //! `cargo run --example launch -- [N [SEED [ptz|downward]]] > launch_N.json` (default 50 1 ptz:
 //! data/launch_50.json)
 
-use ptzcov::coverage::CameraMode;
+use ptzcov::coverage::{CameraMode, Law};
 use ptzcov::scenario::{AgentSpec, Gains, SimulationSettings};
 use ptzcov::workload::{LAUNCH_POINT, LAUNCH_RADIUS, OCTAGON, launch_limits, launched_states};
 
@@ -31,6 +31,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             ..Gains::default()
         },
         tolerance: 1e-3,
+        law: Law::Exact,
     };
     let description = format!(
         "{n} agents launched from one spot, written by `cargo run --example launch -- {n} {seed} {}` \

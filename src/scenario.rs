@@ -22,7 +22,7 @@ mod text;
 mod validate;
 
 use crate::coverage::{
-    AgentLimits, AgentState, CameraMode, FootprintModel, GuaranteedModel, Model, STATE_NAMES,
+    AgentLimits, AgentState, CameraMode, FootprintModel, GuaranteedModel, Law, Model, STATE_NAMES,
 };
 use serde::{Deserialize, Serialize};
 
@@ -212,7 +212,7 @@ pub struct DensityComponent {
 }
 
 /// Simulator settings; every field is optional, with the defaults dt = 0.1 s, t_final = 30 s,
-/// all gains 1 and tolerance 1e-6.
+/// all gains 1, tolerance 1e-6 and the exact law.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(default, deny_unknown_fields)]
 pub struct SimulationSettings {
@@ -224,6 +224,10 @@ pub struct SimulationSettings {
     pub gains: Gains,
     /// Convergence tolerance of the simulator, ≥ 0.
     pub tolerance: f64,
+    /// The gradient the controller steers with: `"exact"` (default) or `"paper"`, the printed
+    /// law of eqs. (18)–(22) ([`Law`]).
+    #[serde(skip_serializing_if = "Law::is_exact")]
+    pub law: Law,
 }
 
 impl Default for SimulationSettings {
@@ -233,6 +237,7 @@ impl Default for SimulationSettings {
             t_final: 30.0,
             gains: Gains::default(),
             tolerance: 1e-6,
+            law: Law::Exact,
         }
     }
 }

@@ -7,6 +7,7 @@ pub mod check;
 pub mod density;
 pub mod frame;
 pub mod gradient;
+pub mod gradient_paper;
 mod hidden;
 pub mod integrals;
 mod invariants;
@@ -25,6 +26,7 @@ pub use camera::{
 pub use density::{Density, GaussianBump, GaussianMixture, Uniform};
 pub use frame::{Frame, FrameDensity, Shifted};
 pub use gradient::{AgentGradient, gradient, neighbors};
+pub use gradient_paper::{Law, paper_gradient};
 pub use loops::Loop;
 pub use partition::{CROWDED, CommonRegion, Label, Partition, PartitionMethod};
 pub use quality::{PaperQuality, QualityFunction};
