@@ -1,6 +1,7 @@
 //! Certified enclosures (src/certify, proofs/enclosures.md): they contain the independent
 //! 256-bit reference and the f64 results, on random and degenerate configurations.
 
+mod cli;
 mod common;
 
 use ptzcov::certify::{Arith, Big, Enclosures, enclose, reference};
@@ -439,5 +440,165 @@ mod steps {
             classify_step(&old, &old).class,
             StepClass::ProvenNonDecrease
         );
+    }
+}
+
+/// `simulate --certify` and `reproduce --certify` (src/sim/certified.rs, proofs/enclosures.md
+/// §8).
+mod runs {
+    use super::cli;
+    use serde_json::Value;
+    use std::path::Path;
+
+    /// Runs `simulate SCENARIO --certify ARGS`; its summary and certificates.csv's rows.
+    fn certified(test: &str, scenario: &Path, args: &[&str]) -> (Value, Vec<Vec<String>>) {
+        let dir = cli::scratch(test);
+        let out = dir.join("run");
+        let (scenario, out_s) = (scenario.to_str().unwrap(), out.to_str().unwrap());
+        let mut all = vec!["simulate", scenario, "--out", out_s, "--certify", "--quiet"];
+        all.extend(args);
+        let table = cli::success(&all);
+        assert!(table.contains("steps proven ascent"), "{table}");
+        let summary = std::fs::read_to_string(out.join("summary.json")).unwrap();
+        let csv = std::fs::read_to_string(out.join("certificates.csv")).unwrap();
+        let rows = csv
+            .lines()
+            .skip(1)
+            .map(|l| l.split(',').map(String::from).collect())
+            .collect();
+        (serde_json::from_str(&summary).unwrap(), rows)
+    }
+
+    /// The class counts of `summary`, checked against `rows` and the step count.
+    fn classes(summary: &Value, rows: &[Vec<String>]) -> [usize; 5] {
+        assert_eq!(summary["certify"], true);
+        let c = &summary["step_classes"];
+        let names = [
+            "proven_ascent",
+            "proven_non_decrease",
+            "undecided",
+            "proven_decrease",
+            "not_certified",
+        ];
+        let counts = names.map(|n| c[n].as_u64().unwrap() as usize);
+        assert_eq!(
+            counts.iter().sum::<usize>(),
+            summary["steps"].as_u64().unwrap() as usize
+        );
+        assert_eq!(rows.len(), summary["steps"].as_u64().unwrap() as usize);
+        for (n, &k) in names.iter().zip(&counts) {
+            assert_eq!(rows.iter().filter(|r| r[2] == *n).count(), k, "{n}");
+        }
+        counts
+    }
+
+    #[test]
+    fn monotone_certified_runs_of_the_case_studies_prove_no_decrease() {
+        for case in ["case_study_I.json", "case_study_II.json"] {
+            let (s, rows) = certified(
+                "monotone",
+                &cli::data(case),
+                &["--mode", "monotone", "--t-final", "1"],
+            );
+            let [ascent, non_decrease, undecided, decrease, not_certified] = classes(&s, &rows);
+            assert_eq!((decrease, not_certified), (0, 0), "{case}: {s}");
+            assert!(ascent + non_decrease > 0, "{case}");
+            eprintln!("{case}: {undecided} undecided steps");
+            // Every accepted step: H's enclosure at its end lies above the one at its start.
+            for r in &rows {
+                let f = |k: usize| r[k].parse::<f64>().unwrap();
+                assert!(f(6) >= f(5), "{r:?}");
+            }
+            assert_eq!(s["ascent_certificates"]["not_certified"], 0);
+        }
+    }
+
+    /// The full monotone runs of both case studies, as `reproduce` does them:
+    /// `cargo test --release --test certify full_monotone_reproduce -- --ignored`.
+    #[test]
+    #[ignore]
+    fn full_monotone_reproduce_proves_no_decrease() {
+        let dir = cli::scratch("full_monotone");
+        let out = dir.join("out");
+        let args = ["reproduce", "--out", out.to_str().unwrap(), "--quiet"];
+        cli::success(&[&args[..], &["--mode", "monotone", "--certify"]].concat());
+        let summary: Value =
+            serde_json::from_str(&std::fs::read_to_string(out.join("summary.json")).unwrap())
+                .unwrap();
+        for r in summary["runs"].as_array().unwrap() {
+            let c = &r["step_classes"];
+            assert_eq!(c["proven_decrease"], 0, "{r}");
+            assert_eq!(c["not_certified"], 0, "{r}");
+            assert_eq!(r["stop"], "converged", "{r}");
+        }
+    }
+
+    #[test]
+    fn fixed_steps_that_decrease_h_are_proven_decreases() {
+        // Case study I's explicit steps of 0.1 s overshoot after a few seconds.
+        let (s, rows) = certified(
+            "fixed",
+            &cli::data("case_study_I.json"),
+            &["--mode", "fixed", "--t-final", "5"],
+        );
+        let [_, _, undecided, decrease, _] = classes(&s, &rows);
+        assert!(decrease > 0, "{s}");
+        // Every decrease the f64 values show is proven or undecided, never an ascent.
+        assert!(
+            decrease + undecided >= s["h_decreases"].as_u64().unwrap() as usize,
+            "{s}"
+        );
+        for r in rows.iter().filter(|r| r[2] == "proven_decrease") {
+            let f = |k: usize| r[k].parse::<f64>().unwrap();
+            assert!(f(7) < f(4), "{r:?}");
+        }
+    }
+
+    #[test]
+    fn a_gaussian_density_runs_not_certified() {
+        // Case study I with a Gaussian bump on a uniform base.
+        let mut v: Value =
+            serde_json::from_str(&std::fs::read_to_string(cli::data("case_study_I.json")).unwrap())
+                .unwrap();
+        v["density"] = serde_json::json!({"kind": "gaussian_mixture", "base": 1.0,
+            "components": [{"weight": 1.0, "mean": [1.0, 1.0], "sigma": [0.3, 0.2]}]});
+        let case = cli::scratch("gaussian_scenario").join("gaussian.json");
+        std::fs::write(&case, v.to_string()).unwrap();
+        for mode in ["monotone", "flow"] {
+            let (s, rows) = certified("gaussian", &case, &["--mode", mode, "--t-final", "0.3"]);
+            let [.., not_certified] = classes(&s, &rows);
+            assert!(
+                not_certified > 0 && not_certified == rows.len(),
+                "{mode}: {s}"
+            );
+            let a = &s["ascent_certificates"];
+            assert_eq!(a["not_certified"].as_u64().unwrap() as usize, rows.len());
+        }
+    }
+
+    #[test]
+    fn bad_certify_flags_exit_2_without_output() {
+        let dir = cli::scratch("bad_flags");
+        let out = dir.join("run");
+        let scenario = cli::data("case_study_I.json");
+        let (sc, o) = (scenario.to_str().unwrap(), out.to_str().unwrap());
+        for args in [
+            vec!["simulate", sc, "--out", o, "--certify=yes"],
+            vec![
+                "simulate",
+                sc,
+                "--out",
+                o,
+                "--certify",
+                "--mode",
+                "fixed",
+                "--rtol",
+                "1e-3",
+            ],
+            vec!["reproduce", "--out", o, "--certify", "--certify"],
+        ] {
+            cli::bad_input(&args);
+            assert!(!out.exists(), "{args:?}");
+        }
     }
 }

@@ -56,6 +56,7 @@ pub fn simulate_files(
         output_dt,
         record: record_steps.then_some(Record::Steps),
         quiet: true,
+        certify: false,
     };
     let job = Job::new(None, scenario.inner.clone(), &options).map_err(|f| failure(py, f))?;
     let outcome = detached(py, || job::execute(&job, &indicatif::ProgressBar::hidden()))?

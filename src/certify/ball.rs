@@ -198,11 +198,8 @@ impl Arith for Ball {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::certify::interval::tests::contains;
     use rug::Rational;
-
-    fn contains(b: &Ball, x: &Rational) -> bool {
-        Rational::from_f64(b.lo()).unwrap() <= *x && *x <= Rational::from_f64(b.hi()).unwrap()
-    }
 
     #[test]
     fn operations_contain_the_exact_results() {

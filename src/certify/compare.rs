@@ -2,7 +2,7 @@
 //! H at two states, refined at higher precision while undecided, and whether a direction is
 //! proven to ascend (proofs/enclosures.md §7).
 
-use super::{Arith, Big, GradientBounds, Iv, enclose, reference};
+use super::{Arith, Big, Enclosures, GradientBounds, Iv, enclose, reference};
 use crate::coverage::{Partition, Swarm};
 use crate::kernel::Kernel;
 use rug::Rational;
@@ -22,6 +22,20 @@ pub enum StepClass {
     ProvenDecrease,
     /// H is not certified (a density that is not constant).
     NotCertified,
+}
+
+impl StepClass {
+    /// The class's name in the outputs, as serialized: `proven_ascent`, `proven_non_decrease`,
+    /// `undecided`, `proven_decrease` or `not_certified`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            StepClass::ProvenAscent => "proven_ascent",
+            StepClass::ProvenNonDecrease => "proven_non_decrease",
+            StepClass::Undecided => "undecided",
+            StepClass::ProvenDecrease => "proven_decrease",
+            StepClass::NotCertified => "not_certified",
+        }
+    }
 }
 
 /// The precisions the comparison is refined at, in turn, after binary64: parameters from the
@@ -102,6 +116,15 @@ pub fn classify_partitions(
     (pn, new): (&Partition, &Swarm),
 ) -> StepComparison {
     let (eo, en) = (enclose(po, old), enclose(pn, new));
+    classify_enclosed((po, old, &eo), (pn, new, &en))
+}
+
+/// [`classify_partitions`] with the binary64 enclosures ([`enclose`]) of both partitions
+/// already made.
+pub fn classify_enclosed(
+    (po, old, eo): (&Partition, &Swarm, &Enclosures),
+    (pn, new, en): (&Partition, &Swarm, &Enclosures),
+) -> StepComparison {
     let (Some(h_old), Some(h_new)) = (eo.h, en.h) else {
         return StepComparison {
             class: StepClass::NotCertified,
@@ -147,6 +170,19 @@ pub enum Ascent {
     NotCertified,
 }
 
+impl Ascent {
+    /// The certificate's name in the outputs, as serialized: `proven`, `proven_descent`,
+    /// `undecided` or `not_certified`.
+    pub fn name(&self) -> &'static str {
+        match self {
+            Ascent::Proven => "proven",
+            Ascent::ProvenDescent => "proven_descent",
+            Ascent::Undecided => "undecided",
+            Ascent::NotCertified => "not_certified",
+        }
+    }
+}
+
 /// Certifies that `u` (one `[x, y, z, θ, h, δ]` per agent) is an ascent direction of H: the
 /// enclosure of Σ u_k·∂_kH, each partial one-sided on the side u_k moves it (right for
 /// u_k > 0, left for u_k < 0), lies above 0. Where H is differentiable in an agent's states
@@ -154,9 +190,31 @@ pub enum Ascent {
 /// when u moves a single state there, so a kinked agent moving several states is
 /// [`Ascent::Undecided`].
 pub fn certify_ascent(u: &[[f64; 6]], g: &[Option<GradientBounds>]) -> Ascent {
+    let u: Vec<[Iv; 6]> = u.iter().map(|ui| ui.map(Iv::exact)).collect();
+    ascent_along(&u, g)
+}
+
+/// [`certify_ascent`] along the exact displacement `after − before` of every agent's states
+/// (enclosed with outward rounding; each component's sign is exact, so the side of each
+/// one-sided partial is the one the step moves it to).
+pub fn certify_displacement(
+    before: &[[f64; 6]],
+    after: &[[f64; 6]],
+    g: &[Option<GradientBounds>],
+) -> Ascent {
+    let d: Vec<[Iv; 6]> = before
+        .iter()
+        .zip(after)
+        .map(|(b, a)| std::array::from_fn(|k| Iv::exact(a[k]).sub(&Iv::exact(b[k]))))
+        .collect();
+    ascent_along(&d, g)
+}
+
+/// [`certify_ascent`] along `u`, each component an interval of one sign (or exactly 0).
+fn ascent_along(u: &[[Iv; 6]], g: &[Option<GradientBounds>]) -> Ascent {
     let mut dot = Iv::exact(0.0);
     for (ui, gi) in u.iter().zip(g) {
-        let moving = ui.iter().filter(|&&x| x != 0.0).count();
+        let moving = ui.iter().filter(|x| x.lo() != 0.0 || x.hi() != 0.0).count();
         if moving == 0 {
             continue;
         }
@@ -166,9 +224,13 @@ pub fn certify_ascent(u: &[[f64; 6]], g: &[Option<GradientBounds>]) -> Ascent {
         if moving > 1 && gi.right != gi.left {
             return Ascent::Undecided;
         }
-        for (k, &uk) in ui.iter().enumerate() {
-            let side = if uk >= 0.0 { gi.right[k] } else { gi.left[k] };
-            dot = dot.add(&Iv::exact(uk).mul(&Iv::between(side[0], side[1])));
+        for (k, uk) in ui.iter().enumerate() {
+            let side = if uk.lo() >= 0.0 {
+                gi.right[k]
+            } else {
+                gi.left[k]
+            };
+            dot = dot.add(&uk.mul(&Iv::between(side[0], side[1])));
         }
     }
     if dot.positive() {
@@ -186,6 +248,52 @@ mod tests {
 
     fn bounds(right: [[f64; 2]; 6], left: [[f64; 2]; 6]) -> Option<GradientBounds> {
         Some(GradientBounds { right, left })
+    }
+
+    #[test]
+    fn names_are_the_serialized_ones() {
+        use StepClass::*;
+        for c in [
+            ProvenAscent,
+            ProvenNonDecrease,
+            Undecided,
+            ProvenDecrease,
+            NotCertified,
+        ] {
+            assert_eq!(serde_json::to_value(c).unwrap(), c.name());
+        }
+        for a in [
+            Ascent::Proven,
+            Ascent::ProvenDescent,
+            Ascent::Undecided,
+            Ascent::NotCertified,
+        ] {
+            assert_eq!(serde_json::to_value(a).unwrap(), a.name());
+        }
+    }
+
+    #[test]
+    fn displacement_signs_pick_the_sides() {
+        let mut right = [[0.0; 2]; 6];
+        let mut left = [[0.0; 2]; 6];
+        right[5] = [0.9, 1.1];
+        left[5] = [-2.1, -1.9];
+        let g = vec![bounds(right, left)];
+        let at = |d: f64| [[1.0, 1.0, 1.0, 0.0, 0.0, d]];
+        let (up, down) = (at(0.3_f64.next_up()), at(0.3_f64.next_down()));
+        // One ulp either way: the exact sign picks the side, the kink ascends both ways.
+        assert_eq!(certify_displacement(&at(0.3), &up, &g), Ascent::Proven);
+        assert_eq!(certify_displacement(&at(0.3), &down, &g), Ascent::Proven);
+        let smooth = vec![bounds(right, right)];
+        assert_eq!(
+            certify_displacement(&at(0.3), &down, &smooth),
+            Ascent::ProvenDescent
+        );
+        // Not moving proves nothing.
+        assert_eq!(
+            certify_displacement(&at(0.3), &at(0.3), &g),
+            Ascent::Undecided
+        );
     }
 
     #[test]

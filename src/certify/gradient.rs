@@ -47,22 +47,13 @@ fn velocity<A: Arith>(s: &AgentState, r: f64) -> Velocity<A> {
     let a = z.mul(&half_diff);
     let b = z.mul(&tan_d).mul(&root);
     let zero = A::exact(0.0);
-    let da = [
-        zero.clone(),
-        zero.clone(),
-        half_diff.clone(),
-        zero.clone(),
-        z.mul(&dsec),
-        z.mul(&ssec),
-    ];
-    let dm = [
-        zero.clone(),
-        zero.clone(),
-        half_sum.clone(),
-        zero.clone(),
-        z.mul(&ssec),
-        z.mul(&dsec),
-    ];
+    // d/d(x, y, z, θ, h, δ) of z·g(h, δ): [0, 0, g, 0, z·∂_h g, z·∂_δ g].
+    let scaled = |g: &A, dh: &A, dd: &A| {
+        let o = zero.clone();
+        [o.clone(), o.clone(), g.clone(), o, z.mul(dh), z.mul(dd)]
+    };
+    let da = scaled(&half_diff, &dsec, &ssec);
+    let dm = scaled(&half_sum, &ssec, &dsec);
     let db = [
         zero.clone(),
         zero.clone(),

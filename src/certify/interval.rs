@@ -288,12 +288,13 @@ impl Arith for Iv {
 }
 
 #[cfg(test)]
-mod tests {
+pub(crate) mod tests {
     use super::*;
     use rug::Rational;
 
-    fn contains(iv: &Iv, x: &Rational) -> bool {
-        Rational::from_f64(iv.lo()).unwrap() <= *x && *x <= Rational::from_f64(iv.hi()).unwrap()
+    /// Whether `x` lies in the enclosure `e` (of either arithmetic), compared exactly.
+    pub(crate) fn contains<A: Arith>(e: &A, x: &Rational) -> bool {
+        Rational::from_f64(e.lo()).unwrap() <= *x && *x <= Rational::from_f64(e.hi()).unwrap()
     }
 
     #[test]

@@ -210,38 +210,39 @@ mod tests {
     use super::*;
     use crate::kernel::{ConicKernel, Kernel};
 
-    #[test]
-    fn crossing_circles_are_tightened_by_a_sign_change() {
+    /// The unit circle at the origin and the circle of radius `r` at (`x`, 0): each common
+    /// point's key on the first with its tightened enclosure, and the sign-change count.
+    fn tightened_against(x: f64, r: f64) -> (Vec<(f64, (f64, f64))>, u64) {
         let k = Kernel::new();
         let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
-        let b = Ellipse::from_axes([1.0, 0.0], 1.0, 1.0, 0.0).unwrap();
-        let x = k.intersect_ellipses(&a, &b);
+        let b = Ellipse::from_axes([x, 0.0], r, r, 0.0).unwrap();
         let c = ParamCounters::default();
-        for pt in &x.points {
-            let (lo, hi) = tighten(&pt.on_first, pt.on_first.key(), &c);
+        let keys = k.intersect_ellipses(&a, &b).points.iter().map(|pt| {
+            let key = pt.on_first.key();
+            (key, tighten(&pt.on_first, key, &c))
+        });
+        (keys.collect(), c.get()[1])
+    }
+
+    #[test]
+    fn crossing_circles_are_tightened_by_a_sign_change() {
+        let (keys, signs) = tightened_against(1.0, 1.0);
+        for (key, (lo, hi)) in keys {
             // φ = ±π/3: κ = tan(±π/6) = ±1/√3.
-            let want = pt.on_first.key().signum() / 3f64.sqrt();
+            let want = key.signum() / 3f64.sqrt();
             assert!(lo <= want + 1e-16 && want - 1e-16 <= hi, "{lo} {hi}");
-            assert!(
-                hi - lo <= 64.0 * f64::EPSILON,
-                "{lo} {hi} {:?}",
-                pt.on_first.enclosure()
-            );
+            assert!(hi - lo <= 64.0 * f64::EPSILON, "{lo} {hi}");
         }
-        assert_eq!(c.get()[1], 2);
+        assert_eq!(signs, 2);
     }
 
     #[test]
     fn a_tangency_goes_to_the_exact_path() {
-        let k = Kernel::new();
-        let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
-        let b = Ellipse::from_axes([3.0, 0.0], 2.0, 2.0, 0.0).unwrap();
-        let x = k.intersect_ellipses(&a, &b);
-        let c = ParamCounters::default();
-        for pt in &x.points {
-            let (lo, hi) = tighten(&pt.on_first, pt.on_first.key(), &c);
+        let (keys, signs) = tightened_against(3.0, 2.0);
+        assert!(!keys.is_empty());
+        for (_, (lo, hi)) in keys {
             assert!(lo <= 0.0 && 0.0 <= hi && hi - lo <= 1e-15, "{lo} {hi}");
         }
-        assert_eq!(c.get()[1], 0);
+        assert_eq!(signs, 0);
     }
 }

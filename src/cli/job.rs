@@ -8,6 +8,7 @@ use crate::kernel::{Counters, Kernel};
 use crate::plot::Style;
 use crate::plot::chart::{Series, line_chart};
 use crate::scenario::Scenario;
+use crate::sim::certified::{AscentCounts, ClassCounts, simulate_certified};
 use crate::sim::{Mode, Settings, Stats, Step, Stop, simulate};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -70,17 +71,22 @@ pub struct RunOptions {
     /// Do not show the progress bar (it is hidden anyway when stderr is not a terminal).
     #[arg(long)]
     pub quiet: bool,
+    /// Classify every accepted step by H's certified enclosures (certificates.csv, the class
+    /// counts in summary.json); monotone mode then accepts only proven non-decreases.
+    #[arg(long)]
+    pub certify: bool,
 }
 
 /// The files of a run's folder.
 pub struct RunFolder;
 
 impl RunFolder {
-    /// The files a run's folder may hold: those of [`RUN_FILES`] and [`STEPS_FILE`] (written
-    /// only with `--record steps`, but a previous run's is replaced like the others).
+    /// The files a run's folder may hold: those of [`RUN_FILES`], [`STEPS_FILE`] and
+    /// [`CERTIFICATES_FILE`] (written only with `--record steps` and `--certify`, but a previous
+    /// run's are replaced like the others).
     pub fn run_files() -> Vec<&'static str> {
         let mut files = RUN_FILES.to_vec();
-        files.push(STEPS_FILE);
+        files.extend([STEPS_FILE, CERTIFICATES_FILE]);
         files
     }
 }
@@ -97,6 +103,8 @@ pub struct Job {
     pub settings: Settings,
     /// Whether the run's folder gets steps.csv.
     pub record_steps: bool,
+    /// Whether every accepted step is certified (`--certify`).
+    pub certify: bool,
 }
 
 impl Job {
@@ -145,6 +153,7 @@ impl Job {
             scenario,
             settings,
             record_steps: options.record == Some(Record::Steps),
+            certify: options.certify,
         })
     }
 
@@ -199,6 +208,21 @@ pub struct RunRow {
     pub end_time: f64,
     /// Wall time of the simulation, seconds: the only value that differs between two runs.
     pub seconds: f64,
+    /// With `--certify`: the accepted steps' classes and ascent certificates.
+    #[serde(flatten, skip_serializing_if = "Option::is_none")]
+    pub certify: Option<Certification>,
+}
+
+/// What `--certify` adds to a run's summary.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Certification {
+    /// Always true: the run was certified.
+    pub certify: bool,
+    /// How many accepted steps are proven ascents, proven non-decreases, undecided, proven
+    /// decreases, not certified.
+    pub step_classes: ClassCounts,
+    /// How many accepted steps' directions are proven to ascend (u · ∇H > 0).
+    pub ascent_certificates: AscentCounts,
 }
 
 /// The `summary.json` of one run.
@@ -298,10 +322,22 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
     let swarm = &job.scenario.swarm;
     let t_final = job.settings.t_final;
     let start = Instant::now();
-    let run = simulate(swarm, &job.settings, &mut |t| {
+    let mut progress = |t: f64| {
         bar.set_position((t * 1000.0).round() as u64);
         bar.set_message(format!("t = {t:.1}/{t_final} s"));
-    });
+    };
+    let (run, certified) = if job.certify {
+        let c = simulate_certified(swarm, &job.settings, &mut progress);
+        let row = Certification {
+            certify: true,
+            step_classes: c.classes(),
+            ascent_certificates: c.ascents(),
+        };
+        let csv = crate::io::run::certificates_csv(&c.run.accepted, &c.certificates);
+        (c.run, Some((row, csv)))
+    } else {
+        (simulate(swarm, &job.settings, &mut progress), None)
+    };
     let seconds = start.elapsed().as_secs_f64();
     bar.finish_and_clear();
     let (first, last) = match (run.steps.first(), run.steps.last()) {
@@ -352,6 +388,7 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
             stop: stop_name(run.stop),
             end_time: last.time,
             seconds,
+            certify: certified.as_ref().map(|c| c.0),
         },
         rejected_steps: stats.rejected_error + stats.rejected_safeguard,
         tolerances: (st.mode == Mode::Flow).then_some(Tolerances {
@@ -379,6 +416,9 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
     let mut files: Vec<(&'static str, Vec<u8>)> = RUN_FILES.into_iter().zip(contents).collect();
     if job.record_steps {
         files.push((STEPS_FILE, steps_csv(&run.accepted).into_bytes()));
+    }
+    if let Some((_, csv)) = certified {
+        files.push((CERTIFICATES_FILE, csv.into_bytes()));
     }
     let objective = run.steps.iter().map(|s| [s.time, s.objective]).collect();
     Ok(Outcome {
@@ -411,6 +451,9 @@ pub fn objective_figure(runs: &[&Outcome]) -> Result<Vec<u8>, Failure> {
 
 /// The file of the accepted steps, with `--record steps`.
 pub const STEPS_FILE: &str = "steps.csv";
+
+/// The certificates of the accepted steps, with `--certify`.
+pub const CERTIFICATES_FILE: &str = "certificates.csv";
 
 /// The files of one run's folder, as [`execute`] makes them (and [`STEPS_FILE`] if asked).
 pub const RUN_FILES: [&str; 7] = [
@@ -471,6 +514,33 @@ pub fn table(runs: &[RunRow]) -> String {
             r.stop,
             r.end_time,
             r.seconds
+        );
+    }
+    out
+}
+
+/// With `--certify`, a line per run of `runs`: its steps' classes and ascent certificates.
+pub fn certification_lines(runs: &[RunRow]) -> String {
+    let mut out = String::new();
+    for r in runs {
+        let Some(c) = r.certify else { continue };
+        let (s, a) = (c.step_classes, c.ascent_certificates);
+        let _ = writeln!(
+            out,
+            "{}{}: steps proven ascent {}, proven non-decrease {}, undecided {}, proven decrease \
+             {}, not certified {}; direction proven ascent {}, proven descent {}, undecided {}, \
+             not certified {}",
+            r.case.map_or(String::new(), |c| format!("{c}-")),
+            r.camera,
+            s.proven_ascent,
+            s.proven_non_decrease,
+            s.undecided,
+            s.proven_decrease,
+            s.not_certified,
+            a.proven,
+            a.proven_descent,
+            a.undecided,
+            a.not_certified
         );
     }
     out

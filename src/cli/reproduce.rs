@@ -137,7 +137,7 @@ pub fn run(args: &ReproduceArgs) -> Result<(), Failure> {
     }
     files.extend(top.into_iter().map(|(n, b)| (n.into(), b)));
     job::write_folder(&args.out, files)?;
-    let mut text = job::table(&summary.runs);
+    let mut text = job::table(&summary.runs) + &job::certification_lines(&summary.runs);
     for (case, r) in &summary.ptz_over_downward {
         let _ = writeln!(
             text,

@@ -36,5 +36,6 @@ pub fn run(args: &SimulateArgs) -> Result<(), Failure> {
     outcome.files.push(("objective.svg", figure));
     let files = outcome.files.into_iter().map(|(n, b)| (n.into(), b));
     job::write_folder(&args.out, files.collect())?;
-    super::print(&job::table(&[outcome.summary.run]))
+    let rows = [outcome.summary.run];
+    super::print(&(job::table(&rows) + &job::certification_lines(&rows)))
 }

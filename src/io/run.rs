@@ -5,6 +5,7 @@
 
 use crate::coverage::STATE_NAMES;
 use crate::sim::Step;
+use crate::sim::certified::StepCertificate;
 use serde::Serialize;
 use std::fmt::Write;
 
@@ -59,6 +60,33 @@ pub fn steps_csv(steps: &[Step]) -> String {
     with_states(steps, "time,step_length,H,covered_area", |s| {
         vec![s.time, s.step_length, s.objective, s.covered_area]
     })
+}
+
+/// `time,step_length,class,bits,H_old_lo,H_old_hi,H_new_lo,H_new_hi,ascent`: one row per
+/// accepted step after the initial instant (`--certify`), the row of steps.csv after it:
+/// `accepted[k + 1]`'s time and step length with `certificates[k]`, the step from
+/// `accepted[k]` to it ([`crate::certify::compare::StepClass`], the precision that decided it,
+/// H's binary64 enclosures at both ends, [`crate::certify::compare::Ascent`]).
+pub fn certificates_csv(accepted: &[Step], certificates: &[StepCertificate]) -> String {
+    let mut out =
+        String::from("time,step_length,class,bits,H_old_lo,H_old_hi,H_new_lo,H_new_hi,ascent\n");
+    for (s, c) in accepted.iter().skip(1).zip(certificates) {
+        let k = &c.comparison;
+        let _ = writeln!(
+            out,
+            "{},{},{},{},{},{},{},{},{}",
+            s.time,
+            s.step_length,
+            k.class.name(),
+            k.bits,
+            k.h_old[0],
+            k.h_old[1],
+            k.h_new[0],
+            k.h_new[1],
+            c.ascent.name()
+        );
+    }
+    out
 }
 
 /// `time,H,covered_area,step_length`: one row per recorded step.

@@ -17,7 +17,9 @@
 //! | [`rkc`] | the Runge–Kutta–Chebyshev coefficients, error estimate and dense output |
 //! | `flow` | the adaptive integrator |
 //! | `stepping` | the fixed and monotone steppers |
+//! | [`certified`] | certified runs: each accepted step classified by H's enclosures |
 
+pub mod certified;
 pub mod constraints;
 pub mod events;
 mod field;
