@@ -7,6 +7,7 @@ use crate::coverage::{Partition, Swarm};
 use crate::kernel::Kernel;
 use rug::Rational;
 use serde::Serialize;
+use std::cell::OnceCell;
 
 /// How H at a new state compares with H at an old one.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
@@ -74,13 +75,26 @@ fn exact_bounds(b: [f64; 2]) -> (Rational, Rational) {
     (r(b[0]), r(b[1]))
 }
 
-/// The comparison at `BITS` bits: `None` while undecided.
-fn refined<const BITS: u32>(
-    (po, old): (&Partition, &Swarm),
-    (pn, new): (&Partition, &Swarm),
-) -> Option<StepClass> {
-    let (_, ho) = reference::<Big<BITS>>(po, old, BITS + 16);
-    let (_, hn) = reference::<Big<BITS>>(pn, new, BITS + 16);
+/// One state's H on the reference path at each of [`REFINE_BITS`], made when first needed and
+/// kept: a state compared with several others (the start of a step whose length is halved) is
+/// refined once.
+#[derive(Debug, Default)]
+pub struct Refined {
+    low: OnceCell<Option<Big<{ REFINE_BITS[0] }>>>,
+    high: OnceCell<Option<Big<{ REFINE_BITS[1] }>>>,
+}
+
+/// H of `(p, s)` at `BITS` bits, cached in `cell`.
+fn h_at<'c, const BITS: u32>(
+    cell: &'c OnceCell<Option<Big<BITS>>>,
+    (p, s): (&Partition, &Swarm),
+) -> Option<&'c Big<BITS>> {
+    cell.get_or_init(|| reference::<Big<BITS>>(p, s, BITS + 16).1)
+        .as_ref()
+}
+
+/// The comparison of two refined H: `None` while undecided.
+fn refined<const BITS: u32>(ho: Option<&Big<BITS>>, hn: Option<&Big<BITS>>) -> Option<StepClass> {
     let (ho, hn) = (ho?, hn?);
     decide(
         (ho.lo_exact()?, ho.hi_exact()?),
@@ -116,14 +130,15 @@ pub fn classify_partitions(
     (pn, new): (&Partition, &Swarm),
 ) -> StepComparison {
     let (eo, en) = (enclose(po, old), enclose(pn, new));
-    classify_enclosed((po, old, &eo), (pn, new, &en))
+    let (ro, rn) = (Refined::default(), Refined::default());
+    classify_enclosed((po, old, &eo, &ro), (pn, new, &en, &rn))
 }
 
 /// [`classify_partitions`] with the binary64 enclosures ([`enclose`]) of both partitions
-/// already made.
+/// already made, and each state's refinements kept in its [`Refined`].
 pub fn classify_enclosed(
-    (po, old, eo): (&Partition, &Swarm, &Enclosures),
-    (pn, new, en): (&Partition, &Swarm, &Enclosures),
+    (po, old, eo, ro): (&Partition, &Swarm, &Enclosures, &Refined),
+    (pn, new, en, rn): (&Partition, &Swarm, &Enclosures, &Refined),
 ) -> StepComparison {
     let (Some(h_old), Some(h_new)) = (eo.h, en.h) else {
         return StepComparison {
@@ -146,10 +161,11 @@ pub fn classify_enclosed(
     if let Some(c) = decide((&o.0, &o.1), (&n.0, &n.1)) {
         return done(c, 53);
     }
-    if let Some(c) = refined::<128>((po, old), (pn, new)) {
+    let (o, n) = ((po, old), (pn, new));
+    if let Some(c) = refined(h_at(&ro.low, o), h_at(&rn.low, n)) {
         return done(c, REFINE_BITS[0]);
     }
-    match refined::<512>((po, old), (pn, new)) {
+    match refined(h_at(&ro.high, o), h_at(&rn.high, n)) {
         Some(c) => done(c, REFINE_BITS[1]),
         None => done(StepClass::Undecided, REFINE_BITS[1]),
     }

@@ -12,7 +12,7 @@
 
 use super::{Acceptance, Mode, Proposal, Run, Settings, simulate_with};
 use crate::certify::compare::{
-    Ascent, StepClass, StepComparison, certify_displacement, classify_enclosed,
+    Ascent, Refined, StepClass, StepComparison, certify_displacement, classify_enclosed,
 };
 use crate::certify::{Enclosures, enclose};
 use crate::coverage::{AgentState, Partition, Swarm};
@@ -68,33 +68,42 @@ pub struct CertifiedRun {
 }
 
 impl CertifiedRun {
+    /// How many certificates `index` puts in each of `N` bins.
+    fn tally<const N: usize>(&self, index: impl Fn(&StepCertificate) -> usize) -> [usize; N] {
+        let mut bins = [0; N];
+        for s in &self.certificates {
+            bins[index(s)] += 1;
+        }
+        bins
+    }
+
     /// The counts of the steps' classes.
     pub fn classes(&self) -> ClassCounts {
-        let mut c = ClassCounts::default();
-        for s in &self.certificates {
-            *match s.comparison.class {
-                StepClass::ProvenAscent => &mut c.proven_ascent,
-                StepClass::ProvenNonDecrease => &mut c.proven_non_decrease,
-                StepClass::Undecided => &mut c.undecided,
-                StepClass::ProvenDecrease => &mut c.proven_decrease,
-                StepClass::NotCertified => &mut c.not_certified,
-            } += 1;
+        let [
+            proven_ascent,
+            proven_non_decrease,
+            undecided,
+            proven_decrease,
+            not_certified,
+        ] = self.tally(|s| s.comparison.class as usize);
+        ClassCounts {
+            proven_ascent,
+            proven_non_decrease,
+            undecided,
+            proven_decrease,
+            not_certified,
         }
-        c
     }
 
     /// The counts of the steps' ascent certificates.
     pub fn ascents(&self) -> AscentCounts {
-        let mut c = AscentCounts::default();
-        for s in &self.certificates {
-            *match s.ascent {
-                Ascent::Proven => &mut c.proven,
-                Ascent::ProvenDescent => &mut c.proven_descent,
-                Ascent::Undecided => &mut c.undecided,
-                Ascent::NotCertified => &mut c.not_certified,
-            } += 1;
+        let [proven, proven_descent, undecided, not_certified] = self.tally(|s| s.ascent as usize);
+        AscentCounts {
+            proven,
+            proven_descent,
+            undecided,
+            not_certified,
         }
-        c
     }
 }
 
@@ -104,6 +113,7 @@ struct Enclosed {
     swarm: Swarm,
     partition: Partition,
     enclosures: Enclosures,
+    refined: Refined,
 }
 
 impl Enclosed {
@@ -115,6 +125,7 @@ impl Enclosed {
             swarm: swarm.clone(),
             partition,
             enclosures,
+            refined: Refined::default(),
         }
     }
 
@@ -129,8 +140,18 @@ impl Enclosed {
     /// The certificates of the step from `self` to `next`.
     fn step_to(&self, next: &Enclosed) -> StepCertificate {
         let comparison = classify_enclosed(
-            (&self.partition, &self.swarm, &self.enclosures),
-            (&next.partition, &next.swarm, &next.enclosures),
+            (
+                &self.partition,
+                &self.swarm,
+                &self.enclosures,
+                &self.refined,
+            ),
+            (
+                &next.partition,
+                &next.swarm,
+                &next.enclosures,
+                &next.refined,
+            ),
         );
         let arrays = |s: &[AgentState]| s.iter().map(|a| a.to_array()).collect::<Vec<_>>();
         let ascent = certify_displacement(
