@@ -210,14 +210,18 @@ mod tests {
     use super::*;
     use crate::kernel::{ConicKernel, Kernel};
 
+    /// A common point's key on the first circle and its tightened enclosure.
+    type Tightened = (f64, (f64, f64));
+
     /// The unit circle at the origin and the circle of radius `r` at (`x`, 0): each common
     /// point's key on the first with its tightened enclosure, and the sign-change count.
-    fn tightened_against(x: f64, r: f64) -> (Vec<(f64, (f64, f64))>, u64) {
+    fn tightened_against(x: f64, r: f64) -> (Vec<Tightened>, u64) {
         let k = Kernel::new();
         let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
         let b = Ellipse::from_axes([x, 0.0], r, r, 0.0).unwrap();
         let c = ParamCounters::default();
-        let keys = k.intersect_ellipses(&a, &b).points.iter().map(|pt| {
+        let x = k.intersect_ellipses(&a, &b);
+        let keys = x.points.iter().map(|pt| {
             let key = pt.on_first.key();
             (key, tighten(&pt.on_first, key, &c))
         });
