@@ -4,9 +4,9 @@
 //!
 //! Monotone mode accepts a step only when it is a *proven* non-decrease: a step still undecided
 //! after the refinement ladder is refused like a decrease and halved. Fixed and flow modes
-//! accept by their own rules (fixed: every step; flow: H non-decreasing as computed, the
-//! safeguard of [`super::flow`]), and each accepted step is then classified the same way, so a
-//! proven decrease there is reported, never hidden. Where H is not certified (a density that
+//! accept by their own rules (fixed: every step; flow: H non-decreasing as computed, the flow
+//! integrator's safeguard), and each accepted step is then classified the same way, so a proven
+//! decrease there is reported, never hidden. Where H is not certified (a density that
 //! is not constant) the steps are [`StepClass::NotCertified`] and monotone mode falls back to
 //! the computed comparison.
 
@@ -197,7 +197,7 @@ impl Acceptance for ProvenNonDecreasing {
 }
 
 /// Simulates `swarm` as [`super::simulate`] does and certifies every accepted step; in monotone
-/// mode the acceptance itself is certified ([`ProvenNonDecreasing`]).
+/// mode the acceptance itself is certified (only proven non-decreases are taken).
 ///
 /// ```
 /// use ptzcov::sim::{Mode, Settings, certified::simulate_certified};
