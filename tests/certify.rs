@@ -356,6 +356,29 @@ fn a_gaussian_density_is_reported_not_certified() {
     );
 }
 
+#[test]
+fn another_model_has_h_enclosed_but_its_gradient_not_certified() {
+    // The gradient enclosures use eqs. (5) and (9)'s Jacobians: under the inscribed region they
+    // would enclose the wrong derivative, so they are left out; H is of the ellipses built.
+    let mut file: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string("data/case_study_I.json").unwrap()).unwrap();
+    file["model"] = serde_json::json!({"footprint": "exact", "guaranteed": "inscribed"});
+    let path =
+        std::env::temp_dir().join(format!("ptzcov-certify-model-{}.json", std::process::id()));
+    std::fs::write(&path, file.to_string()).unwrap();
+    let v = eval_certify(path.to_str().unwrap());
+    std::fs::remove_file(&path).unwrap();
+    holds(pair(&v["H_enclosure"]), v["H"].as_f64().unwrap(), "H");
+    for a in v["agents"].as_array().unwrap() {
+        assert!(a.get("gradient_enclosure").is_none(), "{a}");
+        holds(
+            pair(&a["cell_area_enclosure"]),
+            a["cell_area"].as_f64().unwrap(),
+            "cell",
+        );
+    }
+}
+
 /// Relative widths of H's enclosure on `count` random swarms of 100 agents (both generators:
 /// the benchmark's square and the paper's region), sorted.
 fn widths(count: u64) -> Vec<f64> {

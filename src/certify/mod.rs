@@ -23,7 +23,7 @@ pub mod ball;
 pub mod quality;
 pub mod vertices;
 
-use crate::coverage::{Partition, Swarm};
+use crate::coverage::{Model, Partition, Swarm};
 use areas::{Areas, FromRationals};
 use serde::Serialize;
 
@@ -78,7 +78,9 @@ pub fn qualities<A: Arith>(swarm: &Swarm) -> Vec<A> {
 /// Certified enclosures of H, the areas and the qualities of partition `p` of `swarm` (built
 /// by [`Partition::new`]), in binary64 midpoint–radius arithmetic ([`Ball`]). The model they enclose is stated in
 /// proofs/enclosures.md §0: the kernel's curves (every `f64` entry read exactly) and the
-/// paper's quality at the given states (eq. 12, the real-number formula).
+/// paper's quality at the given states (eq. 12, the real-number formula). The gradient is
+/// enclosed only under the paper's model ([`Model::default`]): its Jacobians are eqs. (5) and
+/// (9)'s.
 ///
 /// ```
 /// use ptzcov::certify::enclose;
@@ -94,11 +96,14 @@ pub fn qualities<A: Arith>(swarm: &Swarm) -> Vec<A> {
 /// assert!(lo <= p.objective() && p.objective() <= hi && hi - lo < 1e-14);
 /// ```
 pub fn enclose(p: &Partition, swarm: &Swarm) -> Enclosures {
+    // The gradient's Jacobians are enclosed for the paper's model only (eqs. 5 and 9): under
+    // another footprint or guaranteed region the gradient is left not certified.
+    let jacobians = (swarm.model == Model::default()).then_some(swarm);
     enclose_with(
         p,
         &qualities::<Ball>(swarm),
         swarm.density.constant(),
-        Some(swarm),
+        jacobians,
     )
 }
 
