@@ -7,6 +7,7 @@
 use super::camera::BoundaryVelocity;
 use super::density::Density;
 use super::integrals::ArcSpan;
+use super::local::discs_overlap;
 use super::partition::Partition;
 use super::quadrature::{self, ArcPath, Factor, Path};
 use super::swarm::Swarm;
@@ -589,8 +590,10 @@ fn hidden_neighbors(p: &Partition, out: &mut [Vec<usize>]) {
         Curve::Ellipse(e) => Some((e, &c.owners[..])),
         Curve::Segment(_) => None,
     });
-    let hidden = p.hidden.iter().map(|(i, e)| (*e, std::slice::from_ref(i)));
-    let all: Vec<(Ellipse, &[usize])> = kept.chain(hidden).collect();
+    let kept: Vec<(Ellipse, &[usize])> = kept.collect();
+    let hidden: Vec<(Ellipse, &[usize])> = (p.hidden.iter())
+        .map(|(i, e)| (*e, std::slice::from_ref(i)))
+        .collect();
     // A few exact points of each boundary first: one inside or on the other region settles
     // most pairs of a crowded swarm without intersecting the curves.
     let points = |e: &Ellipse| {
@@ -603,13 +606,16 @@ fn hidden_neighbors(p: &Partition, out: &mut [Vec<usize>]) {
         at.map(|a| kernel.sample_point(&Curve::Ellipse(*e), &a))
     };
     let meets = |a: &Ellipse, pa: &[SamplePoint; 4], b: &Ellipse| {
-        pa.iter()
-            .any(|q| kernel.side_at(q, &Curve::Ellipse(*b)) != Side::Outside)
+        discs_overlap(a, b)
+            || pa
+                .iter()
+                .any(|q| kernel.side_at(q, &Curve::Ellipse(*b)) != Side::Outside)
             || kernel.intersect_ellipses(a, b).relation != EllipseRelation::Disjoint
     };
-    for (h, eh) in &p.hidden {
+    for (k, (h, eh)) in p.hidden.iter().enumerate() {
         let (bh, ph) = (eh.bbox(), points(eh));
-        for (e, owners) in &all {
+        // Each pair once: the kept regions, and the hidden ones after this one.
+        for (e, owners) in kept.iter().chain(&hidden[k + 1..]) {
             if owners.contains(h) || !overlap(&bh, &e.bbox()) {
                 continue;
             }

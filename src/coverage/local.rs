@@ -45,7 +45,7 @@ fn regions_meet<K: ConicKernel + ?Sized>(kernel: &K, a: &Ellipse, b: &Ellipse) -
 /// surely overlap: the distance of the centres is below the sum of the radii by a relative
 /// margin of 10⁻⁹, which the few roundings of the test (each 2⁻⁵³ relative) cannot close.
 /// Launched swarms, where nearly every pair meets, are decided here without the pair's quartic.
-fn discs_overlap(a: &Ellipse, b: &Ellipse) -> bool {
+pub(crate) fn discs_overlap(a: &Ellipse, b: &Ellipse) -> bool {
     let (ca, cb) = (a.center(), b.center());
     let d = (ca[0] - cb[0]).hypot(ca[1] - cb[1]);
     d < (a.radii().0 + b.radii().0) * (1.0 - 1e-9)
