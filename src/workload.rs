@@ -81,15 +81,8 @@ pub fn random_swarm(n: usize, seed: u64) -> Swarm {
     let mut rng = Rng::new(seed);
     let l = side(n);
     let region = Region::new(vec![[0.0, 0.0], [l, 0.0], [l, l], [0.0, l]]).expect("a square");
-    let deg = PI / 180.0;
-    let limits = AgentLimits {
-        z_min: 0.3,
-        z_max: 1.8,
-        h_max: 50.0 * deg,
-        delta_min: 15.0 * deg,
-        delta_max: 35.0 * deg,
-        r: 0.05,
-    };
+    // The launched swarms' limits: case study II's with r = 0.05.
+    let limits = launch_limits();
     let agents = (0..n)
         .map(|_| {
             let state = AgentState {

@@ -6,6 +6,7 @@
 
 use super::camera::BoundaryVelocity;
 use super::density::Density;
+use super::frame::FrameDensity;
 use super::integrals::ArcSpan;
 use super::local::discs_overlap;
 use super::partition::Partition;
@@ -154,6 +155,13 @@ fn top_quality(p: &Partition, curves: impl Iterator<Item = usize>) -> f64 {
         .fold(0.0, f64::max)
 }
 
+/// The density as the flux integrals read it: its constant value (`None`: not constant) and
+/// the density seen in the partition's local frame (its ellipses are local, the density the
+/// user's).
+pub(super) fn densities<'a>(p: &Partition, swarm: &'a Swarm) -> (Option<f64>, FrameDensity<'a>) {
+    (swarm.density.constant(), p.frame.density(&*swarm.density))
+}
+
 /// The gradient of H for every agent of `swarm`, from its partition.
 ///
 /// For agent i and each sub-arc of ∂C_i^gs inside Ω, the region swept when the arc moves
@@ -164,15 +172,13 @@ fn top_quality(p: &Partition, curves: impl Iterator<Item = usize>) -> f64 {
 /// appears on the side where the minor axis grows ([`appearing_region`]).
 pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
     let arr = &p.arrangement;
-    let density = swarm.density.constant();
-    // The partition's ellipses are in its local frame; the density is the user's.
-    let local_density = p.frame.density(&*swarm.density);
+    let (density, local_density) = densities(p, swarm);
     let d: &dyn Density = &local_density;
     (0..swarm.agents.len())
         .map(|i| {
             let mut right = [0.0; 6];
             let mut left = [0.0; 6];
-            let Some(c) = p.curve_of_agent[i] else {
+            let (Some(c), Some(e)) = (p.curve_of_agent[i], p.ellipse_of_agent(i)) else {
                 if let Some(grow) = appearing_region(p, swarm, i) {
                     (right, left) = grow;
                 }
@@ -181,9 +187,6 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                     right,
                     left,
                 };
-            };
-            let Curve::Ellipse(e) = arr.curves[c].curve else {
-                unreachable!("agents own ellipses")
             };
             let vel = swarm.boundary_velocity(i);
             let fl = Flux::of(&e, &vel);

@@ -18,11 +18,10 @@
 
 use super::camera::BoundaryVelocity;
 use super::density::Density;
-use super::gradient::{AgentGradient, Flux, flux_over, gradient};
+use super::gradient::{AgentGradient, Flux, densities, flux_over, gradient};
 use super::partition::{Label, Partition};
 use super::swarm::Swarm;
 use crate::arrangement::Placement;
-use crate::kernel::Curve;
 use serde::{Deserialize, Serialize};
 
 /// Which gradient drives the controller: `"exact"` (the default) or `"paper"`.
@@ -92,16 +91,12 @@ pub fn printed_velocity(swarm: &Swarm, i: usize) -> BoundaryVelocity {
 /// `right`, `left` and `value` are equal.
 pub fn paper_gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
     let arr = &p.arrangement;
-    let density = swarm.density.constant();
-    let local_density = p.frame.density(&*swarm.density);
+    let (density, local_density) = densities(p, swarm);
     let d: &dyn Density = &local_density;
     (0..swarm.agents.len())
         .map(|i| {
             let mut g = [0.0; 6];
-            if let Some(c) = p.curve_of_agent[i] {
-                let Curve::Ellipse(e) = arr.curves[c].curve else {
-                    unreachable!("agents own ellipses")
-                };
+            if let (Some(c), Some(e)) = (p.curve_of_agent[i], p.ellipse_of_agent(i)) {
                 let vel = printed_velocity(swarm, i);
                 let fl = Flux::of(&e, &vel);
                 let fi = p.quality[i];

@@ -501,16 +501,20 @@ impl Partition {
         (self.cell_mass, self.common_mass) = (mass.cells, mass.commons);
     }
 
+    /// Agent `i`'s guaranteed ellipse as the arrangement holds it (local coordinates); `None`
+    /// for an empty or hidden region.
+    pub fn ellipse_of_agent(&self, i: usize) -> Option<Ellipse> {
+        self.curve_of_agent[i].map(|c| match self.arrangement.curves[c].curve {
+            Curve::Ellipse(e) => e,
+            Curve::Segment(_) => unreachable!("agents own ellipses"),
+        })
+    }
+
     /// The point the area of `label` is taken about: the centre of the ellipse of its agent (of
     /// its first tied agent for a common region), which contains it; Ω's first vertex for the
     /// neutral region.
     pub fn reference(&self, label: Label) -> [f64; 2] {
-        let centre = |i: usize| {
-            self.curve_of_agent[i].map(|c| match self.arrangement.curves[c].curve {
-                Curve::Ellipse(e) => e.center(),
-                Curve::Segment(_) => unreachable!("agents own ellipses"),
-            })
-        };
+        let centre = |i: usize| self.ellipse_of_agent(i).map(|e| e.center());
         match label {
             Label::Cell(i) => centre(i),
             Label::Common(k) => centre(self.common[k].agents[0]),

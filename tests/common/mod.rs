@@ -11,29 +11,14 @@ use std::f64::consts::PI;
 
 /// The paper's region Ω (NOTES.md), area 5.080875.
 pub fn paper_region() -> Region {
-    Region::new(vec![
-        [0.0, 0.0],
-        [2.125, 0.0],
-        [2.9325, 1.5],
-        [2.975, 1.6],
-        [2.9325, 1.7],
-        [2.295, 2.1],
-        [0.85, 2.3],
-        [0.17, 1.2],
-    ])
-    .expect("the paper's region is valid")
+    Region::new(ptzcov::workload::OCTAGON.to_vec()).expect("the paper's region is valid")
 }
 
 /// The paper's limits with z ∈ [0.3, 1.8] (case study II) and uncertainty `r`.
 pub fn paper_limits(r: f64) -> AgentLimits {
-    let deg = PI / 180.0;
     AgentLimits {
-        z_min: 0.3,
-        z_max: 1.8,
-        h_max: 50.0 * deg,
-        delta_min: 15.0 * deg,
-        delta_max: 35.0 * deg,
         r,
+        ..ptzcov::workload::launch_limits()
     }
 }
 
