@@ -27,9 +27,9 @@
 //! | [`coverage::gradient`](mod@coverage::gradient) | ∂H/∂X_i, one-sided at ties of quality, at identical footprints and where r equals a minor semi-axis | eqs. (18)–(22), corrected in proofs/gradient.md |
 //! | [`coverage::gradient_paper`] | the gradient as the paper prints it (`"law": "paper"`): arcs bordering others' common regions dropped, the strict cell's area term, ∂(a − r)/∂z = (a − r)/z | eqs. (18)–(27) as printed |
 //! | [`coverage::check`] | finite differences of the exact H with Richardson extrapolation, aware of contact events within the stencil | — |
-//! | [`coverage::local`] | each agent's own computation from its neighbours N_i | eq. (17), remarks |
+//! | [`coverage::local`] | each agent's own computation from its neighbours N_i, shared per connected component of the neighbour graph | eq. (17), remarks |
 //! | [`coverage::baseline`] | the reference code's method: polygons and polygon clipping | — |
-//! | [`sim`] | the simulator: the projected flow Ẋ = Π(K·∇H) integrated adaptively (Runge–Kutta–Chebyshev, events located, H safeguarded), or fixed or monotone explicit steps | eqs. (7)–(11), (18)–(22) |
+//! | [`sim`] | the simulator: the projected flow Ẋ = Π(K·∇H) integrated adaptively (Runge–Kutta–Chebyshev, events located, H safeguarded), or fixed or monotone explicit steps; `sim::certified` classifies every accepted step by certified enclosures (`--certify`) | eqs. (7)–(11), (18)–(22) |
 //! | [`plot`], [`plot::partition`], [`plot::arcs`], [`plot::chart`] | deterministic SVG: the partition drawn exactly, ground tracks, H(t); the regions' boundaries as exact arc records for other back ends (the Python bindings in `python/`) | Figs. 2–5 |
 //! | [`io`], [`io::output`] | scenario and ellipse-list files, a run's files, outputs written all or nothing | — |
 //! | `cli` (feature `cli`, on by default; not public API) | the `ptzcov` command line: `eval`, `arrangement`, `check-gradient`, `simulate`, `reproduce`, `compare-models`, `bench` | — |
