@@ -25,10 +25,20 @@ const ENTIRE: Ball = Ball {
     r: f64::INFINITY,
 };
 
+/// The next float above `x`. For +0 and the positive finite floats (bit patterns below +∞'s)
+/// the order of the floats is that of their bit patterns, so it is the next bit pattern; the
+/// rest (negatives, −0, +∞, NaN) take `next_up`.
+#[inline]
 fn up(x: f64) -> f64 {
-    x.next_up()
+    let bits = x.to_bits();
+    if bits < f64::INFINITY.to_bits() {
+        f64::from_bits(bits + 1)
+    } else {
+        x.next_up()
+    }
 }
 
+#[inline]
 fn down(x: f64) -> f64 {
     x.next_down()
 }
@@ -36,6 +46,7 @@ fn down(x: f64) -> f64 {
 /// An upper bound of the rounding error of a round-to-nearest result `v`: half the gap to the
 /// next float away from 0 (exact: a power of two), or the smallest subnormal in the subnormal
 /// range (where half of it would round to 0).
+#[inline]
 fn ulp(v: f64) -> f64 {
     let a = v.abs();
     if a >= 1e-290 {
@@ -49,6 +60,7 @@ fn ulp(v: f64) -> f64 {
 
 /// a + b and an upper bound of its rounding error: Knuth's TwoSum error, exact unless the sum
 /// overflows (then the ball is unbounded anyway).
+#[inline]
 fn sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
     let bb = s - a;
@@ -64,11 +76,13 @@ fn sum(a: f64, b: f64) -> (f64, f64) {
 }
 
 /// `a + b` rounded up (for non-negative radii).
+#[inline]
 fn add_up(a: f64, b: f64) -> f64 {
     up(a + b)
 }
 
 /// `a · b` rounded up (a, b ≥ 0).
+#[inline]
 fn mul_up(a: f64, b: f64) -> f64 {
     up(a * b)
 }
@@ -80,6 +94,7 @@ fn mul_up(a: f64, b: f64) -> f64 {
 const RADIUS_FLOOR: f64 = 1e-150;
 
 impl Ball {
+    #[inline]
     fn of(v: f64, r: f64) -> Ball {
         if v.is_finite() && r.is_finite() {
             Ball {
@@ -92,12 +107,14 @@ impl Ball {
     }
 
     /// Whether this is exactly 0.
+    #[inline]
     fn is_zero(&self) -> bool {
         self.v == 0.0 && self.r == 0.0
     }
 }
 
 impl Arith for Ball {
+    #[inline]
     fn exact(v: f64) -> Self {
         Ball { v, r: 0.0 }
     }
@@ -123,14 +140,17 @@ impl Arith for Ball {
             up(self.v + self.r)
         }
     }
+    #[inline]
     fn add(&self, o: &Self) -> Self {
         let (v, e) = sum(self.v, o.v);
         Ball::of(v, add_up(add_up(self.r, o.r), e))
     }
+    #[inline]
     fn sub(&self, o: &Self) -> Self {
         let (v, e) = sum(self.v, -o.v);
         Ball::of(v, add_up(add_up(self.r, o.r), e))
     }
+    #[inline]
     fn mul(&self, o: &Self) -> Self {
         if self.is_zero() || o.is_zero() {
             return Ball::exact(0.0);
@@ -146,6 +166,7 @@ impl Arith for Ball {
         );
         Ball::of(v, r)
     }
+    #[inline]
     fn div(&self, o: &Self) -> Self {
         let den = down(o.v.abs() - o.r);
         // NaN counts as not positive.
@@ -181,15 +202,18 @@ impl Arith for Ball {
     fn precision() -> f64 {
         f64::EPSILON / 2.0
     }
+    #[inline]
     fn neg(&self) -> Self {
         Ball {
             v: -self.v,
             r: self.r,
         }
     }
+    #[inline]
     fn positive(&self) -> bool {
         self.v > self.r
     }
+    #[inline]
     fn negative(&self) -> bool {
         -self.v > self.r
     }
@@ -200,6 +224,28 @@ mod tests {
     use super::*;
     use crate::certify::interval::tests::contains;
     use rug::Rational;
+
+    #[test]
+    fn up_on_the_bit_pattern_is_next_up() {
+        let mut rng = crate::workload::Rng::new(3);
+        let special = [
+            0.0,
+            -0.0,
+            f64::from_bits(1),
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            -f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -1.0,
+            1.0,
+        ];
+        let random = (0..2000).map(|k| rng.range(-1.0, 1.0) * 2f64.powi(k % 2000 - 1000));
+        for x in special.into_iter().chain(random) {
+            assert_eq!(up(x).to_bits(), x.next_up().to_bits(), "{x:e}");
+        }
+        assert!(up(f64::NAN).is_nan());
+    }
 
     #[test]
     fn operations_contain_the_exact_results() {
