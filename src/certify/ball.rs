@@ -202,6 +202,17 @@ impl Arith for Ball {
     fn precision() -> f64 {
         f64::EPSILON / 2.0
     }
+    /// n·self, exact for n = ±2^k with k ≥ 0: |n·v| ≥ |v| cannot underflow, and an overflow
+    /// gives the whole line ([`Ball::of`]).
+    #[inline]
+    fn scale(&self, n: f64) -> Self {
+        let power_of_two = n.abs() >= 1.0 && n.is_finite() && n.to_bits() << 12 == 0;
+        if power_of_two {
+            Ball::of(self.v * n, self.r * n.abs())
+        } else {
+            self.mul(&Ball::exact(n))
+        }
+    }
     #[inline]
     fn neg(&self) -> Self {
         Ball {
@@ -252,7 +263,7 @@ mod tests {
         let mut rng = crate::workload::Rng::new(9);
         let vals: Vec<f64> = (0..80)
             .map(|k| rng.range(-1.0, 1.0) * 2f64.powi((k % 40 - 20) * 25))
-            .chain([0.0, 1.0, -3.0, 1e-310, 0.1])
+            .chain([0.0, 1.0, -3.0, 1e-310, 0.1, 2.0, -4.0, 0.5, 2f64.powi(1000)])
             .collect();
         // Operands with radii: the exact value taken at an end.
         for &a in &vals {
@@ -262,6 +273,7 @@ mod tests {
                     let xa = Rational::from_f64(a).unwrap() + Rational::from_f64(ra).unwrap();
                     let yb = Rational::from_f64(b).unwrap() - Rational::from_f64(rb).unwrap();
                     let checks = [
+                        (x.scale(b), Rational::from(&xa * Rational::from_f64(b).unwrap())),
                         (x.add(&y), Rational::from(&xa + &yb)),
                         (x.sub(&y), Rational::from(&xa - &yb)),
                         (x.mul(&y), Rational::from(&xa * &yb)),
