@@ -106,6 +106,18 @@ impl Ball {
         }
     }
 
+    /// self + (b ± r_b): TwoSum gives the exact error e of v = fl(a + b), so two exact
+    /// operands give the radius |e| itself.
+    #[inline]
+    fn plus(&self, b: f64, rb: f64) -> Ball {
+        let (v, e) = sum(self.v, b);
+        if self.r == 0.0 && rb == 0.0 {
+            Ball::of(v, e)
+        } else {
+            Ball::of(v, add_up(add_up(self.r, rb), e))
+        }
+    }
+
     /// Whether this is exactly 0.
     #[inline]
     fn is_zero(&self) -> bool {
@@ -142,28 +154,34 @@ impl Arith for Ball {
     }
     #[inline]
     fn add(&self, o: &Self) -> Self {
-        let (v, e) = sum(self.v, o.v);
-        Ball::of(v, add_up(add_up(self.r, o.r), e))
+        self.plus(o.v, o.r)
     }
     #[inline]
     fn sub(&self, o: &Self) -> Self {
-        let (v, e) = sum(self.v, -o.v);
-        Ball::of(v, add_up(add_up(self.r, o.r), e))
+        self.plus(-o.v, o.r)
     }
     #[inline]
     fn mul(&self, o: &Self) -> Self {
         if self.is_zero() || o.is_zero() {
             return Ball::exact(0.0);
         }
-        // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v).
+        // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v); the terms with an exact
+        // factor (a radius 0) are 0.
         let v = self.v * o.v;
-        let r = add_up(
-            add_up(
+        let spread = match (self.r == 0.0, o.r == 0.0) {
+            (true, true) => 0.0,
+            (true, false) => mul_up(self.v.abs(), o.r),
+            (false, true) => mul_up(o.v.abs(), self.r),
+            (false, false) => add_up(
                 mul_up(self.r, o.r),
                 add_up(mul_up(self.v.abs(), o.r), mul_up(o.v.abs(), self.r)),
             ),
-            ulp(v),
-        );
+        };
+        let r = if spread == 0.0 {
+            ulp(v)
+        } else {
+            add_up(spread, ulp(v))
+        };
         Ball::of(v, r)
     }
     #[inline]
@@ -268,12 +286,16 @@ mod tests {
         // Operands with radii: the exact value taken at an end.
         for &a in &vals {
             for &b in &vals {
-                for (ra, rb) in [(0.0, 0.0), (a.abs() * 1e-10, b.abs() * 3e-12)] {
+                let (sa, sb) = (a.abs() * 1e-10, b.abs() * 3e-12);
+                for (ra, rb) in [(0.0, 0.0), (sa, 0.0), (0.0, sb), (sa, sb)] {
                     let (x, y) = (Ball::of(a, ra), Ball::of(b, rb));
                     let xa = Rational::from_f64(a).unwrap() + Rational::from_f64(ra).unwrap();
                     let yb = Rational::from_f64(b).unwrap() - Rational::from_f64(rb).unwrap();
                     let checks = [
-                        (x.scale(b), Rational::from(&xa * Rational::from_f64(b).unwrap())),
+                        (
+                            x.scale(b),
+                            Rational::from(&xa * Rational::from_f64(b).unwrap()),
+                        ),
                         (x.add(&y), Rational::from(&xa + &yb)),
                         (x.sub(&y), Rational::from(&xa - &yb)),
                         (x.mul(&y), Rational::from(&xa * &yb)),
