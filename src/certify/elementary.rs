@@ -119,6 +119,35 @@ fn atan_table<A: Arith>(x: &A) -> A {
     base.add(&atan_series(&t))
 }
 
+/// Enclosures of 1/j! for j < m: at binary64 precision from a table of [`Iv`] enclosures
+/// computed once (each from the previous by one division), otherwise by divisions in `A`.
+fn inverse_factorials<A: Arith>(m: usize) -> Vec<A> {
+    static TABLE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
+    if A::precision() >= 1e-17 && m <= 64 {
+        let table = TABLE.get_or_init(|| {
+            let mut t = Iv::exact(1.0);
+            (0..64)
+                .map(|j| {
+                    if j > 0 {
+                        t = t.div(&Iv::exact(j as f64));
+                    }
+                    (t.lo(), t.hi())
+                })
+                .collect()
+        });
+        return table[..m]
+            .iter()
+            .map(|&(lo, hi)| A::between(lo, hi))
+            .collect();
+    }
+    let mut inv_fact = vec![A::exact(1.0)];
+    for j in 1..m {
+        let next = inv_fact[j - 1].div(&A::exact(j as f64));
+        inv_fact.push(next);
+    }
+    inv_fact
+}
+
 /// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the
 /// nearest keeps |r| ≤ π/4 + width), Taylor series of r with the Lagrange remainder
 /// |r|^m/m! (every derivative of sin and cos is bounded by 1), then the quadrant.
@@ -140,21 +169,10 @@ pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
         m += 1;
         bound *= rho / m as f64;
     }
-    let rem = {
-        let p = A::exact(rho);
-        let mut t = A::exact(1.0);
-        for j in 1..=m {
-            t = t.mul(&p).div(&A::exact(j as f64));
-        }
-        t.hi()
-    };
+    // ρ^m/m! as ∏ ρ/j, each product and quotient of non-negative numbers rounded up.
+    let rem = (1..=m).fold(1.0f64, |t, j| ((t * rho).next_up() / j as f64).next_up());
     let r2 = r.square();
-    // 1/j! for j < m, each from the previous by one division.
-    let mut inv_fact = vec![A::exact(1.0)];
-    for j in 1..m {
-        let next = inv_fact[j - 1].div(&A::exact(j as f64));
-        inv_fact.push(next);
-    }
+    let inv_fact = inverse_factorials::<A>(m);
     // cos r = Σ (−1)^i r^{2i}/(2i)!, sin r = r Σ (−1)^i r^{2i}/(2i+1)!: Horner in r² from the
     // highest even (odd) power below m.
     let horner = |first: usize| {
