@@ -292,10 +292,7 @@ mod tests {
                     let xa = Rational::from_f64(a).unwrap() + Rational::from_f64(ra).unwrap();
                     let yb = Rational::from_f64(b).unwrap() - Rational::from_f64(rb).unwrap();
                     let checks = [
-                        (
-                            x.scale(b),
-                            Rational::from(&xa * Rational::from_f64(b).unwrap()),
-                        ),
+                        (x.scale(b), &xa * Rational::from_f64(b).unwrap()),
                         (x.add(&y), Rational::from(&xa + &yb)),
                         (x.sub(&y), Rational::from(&xa - &yb)),
                         (x.mul(&y), Rational::from(&xa * &yb)),
