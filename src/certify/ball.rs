@@ -25,10 +25,20 @@ const ENTIRE: Ball = Ball {
     r: f64::INFINITY,
 };
 
+/// The next float above `x`. For +0 and the positive finite floats (bit patterns below +∞'s)
+/// the order of the floats is that of their bit patterns, so it is the next bit pattern; the
+/// rest (negatives, −0, +∞, NaN) take `next_up`.
+#[inline]
 fn up(x: f64) -> f64 {
-    x.next_up()
+    let bits = x.to_bits();
+    if bits < f64::INFINITY.to_bits() {
+        f64::from_bits(bits + 1)
+    } else {
+        x.next_up()
+    }
 }
 
+#[inline]
 fn down(x: f64) -> f64 {
     x.next_down()
 }
@@ -36,6 +46,7 @@ fn down(x: f64) -> f64 {
 /// An upper bound of the rounding error of a round-to-nearest result `v`: half the gap to the
 /// next float away from 0 (exact: a power of two), or the smallest subnormal in the subnormal
 /// range (where half of it would round to 0).
+#[inline]
 fn ulp(v: f64) -> f64 {
     let a = v.abs();
     if a >= 1e-290 {
@@ -49,6 +60,7 @@ fn ulp(v: f64) -> f64 {
 
 /// a + b and an upper bound of its rounding error: Knuth's TwoSum error, exact unless the sum
 /// overflows (then the ball is unbounded anyway).
+#[inline]
 fn sum(a: f64, b: f64) -> (f64, f64) {
     let s = a + b;
     let bb = s - a;
@@ -64,11 +76,13 @@ fn sum(a: f64, b: f64) -> (f64, f64) {
 }
 
 /// `a + b` rounded up (for non-negative radii).
+#[inline]
 fn add_up(a: f64, b: f64) -> f64 {
     up(a + b)
 }
 
 /// `a · b` rounded up (a, b ≥ 0).
+#[inline]
 fn mul_up(a: f64, b: f64) -> f64 {
     up(a * b)
 }
@@ -80,6 +94,7 @@ fn mul_up(a: f64, b: f64) -> f64 {
 const RADIUS_FLOOR: f64 = 1e-150;
 
 impl Ball {
+    #[inline]
     fn of(v: f64, r: f64) -> Ball {
         if v.is_finite() && r.is_finite() {
             Ball {
@@ -91,13 +106,27 @@ impl Ball {
         }
     }
 
+    /// self + (b ± r_b): TwoSum gives the exact error e of v = fl(a + b), so two exact
+    /// operands give the radius |e| itself.
+    #[inline]
+    fn plus(&self, b: f64, rb: f64) -> Ball {
+        let (v, e) = sum(self.v, b);
+        if self.r == 0.0 && rb == 0.0 {
+            Ball::of(v, e)
+        } else {
+            Ball::of(v, add_up(add_up(self.r, rb), e))
+        }
+    }
+
     /// Whether this is exactly 0.
+    #[inline]
     fn is_zero(&self) -> bool {
         self.v == 0.0 && self.r == 0.0
     }
 }
 
 impl Arith for Ball {
+    #[inline]
     fn exact(v: f64) -> Self {
         Ball { v, r: 0.0 }
     }
@@ -123,29 +152,39 @@ impl Arith for Ball {
             up(self.v + self.r)
         }
     }
+    #[inline]
     fn add(&self, o: &Self) -> Self {
-        let (v, e) = sum(self.v, o.v);
-        Ball::of(v, add_up(add_up(self.r, o.r), e))
+        self.plus(o.v, o.r)
     }
+    #[inline]
     fn sub(&self, o: &Self) -> Self {
-        let (v, e) = sum(self.v, -o.v);
-        Ball::of(v, add_up(add_up(self.r, o.r), e))
+        self.plus(-o.v, o.r)
     }
+    #[inline]
     fn mul(&self, o: &Self) -> Self {
         if self.is_zero() || o.is_zero() {
             return Ball::exact(0.0);
         }
-        // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v).
+        // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v); the terms with an exact
+        // factor (a radius 0) are 0.
         let v = self.v * o.v;
-        let r = add_up(
-            add_up(
+        let spread = match (self.r == 0.0, o.r == 0.0) {
+            (true, true) => 0.0,
+            (true, false) => mul_up(self.v.abs(), o.r),
+            (false, true) => mul_up(o.v.abs(), self.r),
+            (false, false) => add_up(
                 mul_up(self.r, o.r),
                 add_up(mul_up(self.v.abs(), o.r), mul_up(o.v.abs(), self.r)),
             ),
-            ulp(v),
-        );
+        };
+        let r = if spread == 0.0 {
+            ulp(v)
+        } else {
+            add_up(spread, ulp(v))
+        };
         Ball::of(v, r)
     }
+    #[inline]
     fn div(&self, o: &Self) -> Self {
         let den = down(o.v.abs() - o.r);
         // NaN counts as not positive.
@@ -181,15 +220,29 @@ impl Arith for Ball {
     fn precision() -> f64 {
         f64::EPSILON / 2.0
     }
+    /// n·self, exact for n = ±2^k with k ≥ 0: |n·v| ≥ |v| cannot underflow, and an overflow
+    /// gives the whole line ([`Ball::of`]).
+    #[inline]
+    fn scale(&self, n: f64) -> Self {
+        let power_of_two = n.abs() >= 1.0 && n.is_finite() && n.to_bits() << 12 == 0;
+        if power_of_two {
+            Ball::of(self.v * n, self.r * n.abs())
+        } else {
+            self.mul(&Ball::exact(n))
+        }
+    }
+    #[inline]
     fn neg(&self) -> Self {
         Ball {
             v: -self.v,
             r: self.r,
         }
     }
+    #[inline]
     fn positive(&self) -> bool {
         self.v > self.r
     }
+    #[inline]
     fn negative(&self) -> bool {
         -self.v > self.r
     }
@@ -202,20 +255,44 @@ mod tests {
     use rug::Rational;
 
     #[test]
+    fn up_on_the_bit_pattern_is_next_up() {
+        let mut rng = crate::workload::Rng::new(3);
+        let special = [
+            0.0,
+            -0.0,
+            f64::from_bits(1),
+            f64::MIN_POSITIVE,
+            f64::MAX,
+            -f64::MAX,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            -1.0,
+            1.0,
+        ];
+        let random = (0..2000).map(|k| rng.range(-1.0, 1.0) * 2f64.powi(k % 2000 - 1000));
+        for x in special.into_iter().chain(random) {
+            assert_eq!(up(x).to_bits(), x.next_up().to_bits(), "{x:e}");
+        }
+        assert!(up(f64::NAN).is_nan());
+    }
+
+    #[test]
     fn operations_contain_the_exact_results() {
         let mut rng = crate::workload::Rng::new(9);
         let vals: Vec<f64> = (0..80)
             .map(|k| rng.range(-1.0, 1.0) * 2f64.powi((k % 40 - 20) * 25))
-            .chain([0.0, 1.0, -3.0, 1e-310, 0.1])
+            .chain([0.0, 1.0, -3.0, 1e-310, 0.1, 2.0, -4.0, 0.5, 2f64.powi(1000)])
             .collect();
         // Operands with radii: the exact value taken at an end.
         for &a in &vals {
             for &b in &vals {
-                for (ra, rb) in [(0.0, 0.0), (a.abs() * 1e-10, b.abs() * 3e-12)] {
+                let (sa, sb) = (a.abs() * 1e-10, b.abs() * 3e-12);
+                for (ra, rb) in [(0.0, 0.0), (sa, 0.0), (0.0, sb), (sa, sb)] {
                     let (x, y) = (Ball::of(a, ra), Ball::of(b, rb));
                     let xa = Rational::from_f64(a).unwrap() + Rational::from_f64(ra).unwrap();
                     let yb = Rational::from_f64(b).unwrap() - Rational::from_f64(rb).unwrap();
                     let checks = [
+                        (x.scale(b), &xa * Rational::from_f64(b).unwrap()),
                         (x.add(&y), Rational::from(&xa + &yb)),
                         (x.sub(&y), Rational::from(&xa - &yb)),
                         (x.mul(&y), Rational::from(&xa * &yb)),
