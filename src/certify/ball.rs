@@ -221,7 +221,7 @@ impl Arith for Ball {
         f64::EPSILON / 2.0
     }
     /// n·self, exact for n = ±2^k with k ≥ 0: |n·v| ≥ |v| cannot underflow, and an overflow
-    /// gives the whole line ([`Ball::of`]).
+    /// gives the whole line (`Ball::of`).
     #[inline]
     fn scale(&self, n: f64) -> Self {
         let power_of_two = n.abs() >= 1.0 && n.is_finite() && n.to_bits() << 12 == 0;
