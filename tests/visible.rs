@@ -12,9 +12,9 @@ mod common;
 use common::{near_tangent_swarm, paper_limits, paper_region, random_swarm};
 use ptzcov::coverage::{
     Agent, AgentState, CameraMode, GaussianBump, GaussianMixture, Partition, PartitionMethod,
-    Swarm, gradient, neighbors,
+    Region, Swarm, Uniform, gradient, neighbors,
 };
-use ptzcov::kernel::Kernel;
+use ptzcov::kernel::{Ellipse, Kernel};
 use ptzcov::workload::Rng;
 use std::f64::consts::PI;
 use std::sync::Arc;
@@ -206,6 +206,113 @@ fn visible_partition_equals_the_full_one_when_nested_or_tangent() {
         assert!(s.quality(0) > s.quality(1));
         assert_eq!(agree(&s), 1, "inset {inset}");
     }
+}
+
+/// A circle of centre `c` and radius `r` (exact for dyadic inputs).
+fn circle(c: [f64; 2], r: f64) -> Option<Ellipse> {
+    Some(Ellipse::new(c, [[r, 0.0], [0.0, r]]).unwrap())
+}
+
+/// The two methods on explicit regions in a 40 × 40 square about the origin (no swarm, so no
+/// gradient): H, areas, common regions, pieces and invariants agree; returns the hidden agents.
+fn agree_regions(ellipses: &[Option<Ellipse>], quality: &[f64]) -> Vec<usize> {
+    let k = Kernel::new();
+    let omega = Region::new(vec![
+        [-20.0, -20.0],
+        [20.0, -20.0],
+        [20.0, 20.0],
+        [-20.0, 20.0],
+    ]);
+    let build = |m| {
+        let p = Partition::build_with(
+            &omega.clone().unwrap(),
+            ellipses,
+            quality.to_vec(),
+            &Uniform,
+            &k,
+            m,
+        );
+        p.check(&k).expect("invariants");
+        p
+    };
+    let (v, f) = (
+        build(PartitionMethod::Visible),
+        build(PartitionMethod::Full),
+    );
+    close("H", v.objective(), f.objective());
+    close("neutral area", v.neutral_area(), f.neutral_area());
+    assert_eq!(v.common(), f.common(), "common regions");
+    for (a, b) in [
+        (v.cell_area(), f.cell_area()),
+        (v.common_area(), f.common_area()),
+    ] {
+        for (x, y) in a.iter().zip(b) {
+            close("area", *x, *y);
+        }
+    }
+    let pieces = |p: &Partition| p.cell_pieces(&p.loops(&k));
+    assert_eq!(pieces(&v), pieces(&f), "cell pieces");
+    assert_eq!(v.regions_overlap(), f.regions_overlap(), "overlap");
+    assert_eq!(v.regions_inside(), f.regions_inside(), "inside");
+    v.hidden().collect()
+}
+
+#[test]
+fn a_region_covered_only_by_a_member_without_arcs_is_hidden() {
+    // The unit circle (best) loses its whole boundary to four worse circles about it; the
+    // small circle at the centre is then covered by the unit circle alone, which carries no
+    // arc any more: the examination must still find it as a cover.
+    let mut ellipses = vec![circle([0.0, 0.0], 1.0)];
+    for c in [[1.0, 0.0], [0.0, 1.0], [-1.0, 0.0], [0.0, -1.0]] {
+        ellipses.push(circle(c, 0.875));
+    }
+    ellipses.push(circle([0.0, 0.0], 0.0625));
+    let quality = [4.0, 3.0, 2.9, 2.8, 2.7, 1.0];
+    assert_eq!(agree_regions(&ellipses, &quality), vec![5]);
+}
+
+#[test]
+fn regions_through_union_vertices_or_tangent_to_the_union_agree() {
+    // Circles of radius 5 about (0, 0) and (6, 0) cross at (3, ±4), the union's two vertices.
+    let (a, b) = (circle([0.0, 0.0], 5.0), circle([6.0, 0.0], 5.0));
+    // Inside the union, through both vertices: the two arcs end on it.
+    let through = circle([3.0, 0.0], 4.0);
+    // Inside the first circle, touching the union's boundary at (−5, 0).
+    let tangent = circle([-3.0, 0.0], 2.0);
+    // Inside the first circle, touching it at (5, 0), inside the second.
+    let buried = circle([3.0, 0.0], 2.0);
+    // Inside the union, crossing neither arc's end: hidden.
+    let inner = circle([3.0, 0.0], 3.0);
+    let ellipses = [a, b, through, tangent, buried, inner];
+    let hidden = agree_regions(&ellipses, &[6.0, 5.0, 4.0, 3.0, 2.0, 1.0]);
+    assert!(
+        hidden.contains(&4) && hidden.contains(&5),
+        "hidden {hidden:?}"
+    );
+    // The same with the two big circles tied: their crossings bound a common region.
+    let hidden = agree_regions(&ellipses, &[6.0, 6.0, 4.0, 3.0, 2.0, 1.0]);
+    assert!(
+        hidden.contains(&4) && hidden.contains(&5),
+        "hidden {hidden:?}"
+    );
+}
+
+#[test]
+fn ties_whose_crossings_are_visible_agree() {
+    // Two tied circles crossing (a common region), a worse one in their lens (hidden), and a
+    // third tied one through the lens: its crossings with both are on the union's boundary.
+    let ellipses = [
+        circle([0.0, 0.0], 2.0),
+        circle([2.0, 0.0], 2.0),
+        circle([1.0, 0.0], 0.5),
+        circle([1.0, 2.0], 1.5),
+        circle([1.0, 0.25], 0.25),
+    ];
+    let hidden = agree_regions(&ellipses, &[3.0, 3.0, 1.0, 3.0, 0.5]);
+    assert!(
+        hidden.contains(&2) && hidden.contains(&4),
+        "hidden {hidden:?}"
+    );
 }
 
 /// The heavy run: `cargo test --release --test visible -- --ignored`.

@@ -4,19 +4,22 @@
 //! leaves them out of its arrangement. proofs/partition.md §"The output-sensitive partition"
 //! proves the rule; every decision is one of the kernel's exact predicates.
 //!
-//! Regions are examined in decreasing quality, a tie group at a time. For region C_k the
-//! *visible set* S is the strictly better regions kept so far whose boundary showed a visible
-//! arc when they were examined. C_k is hidden when
-//! (a) every arc of ∂C_k between consecutive common points with S lies strictly inside a
-//! member of S, and (b) no visible arc of a member of S meets C_k (its sample point strictly
-//! outside C_k and no common point of the two boundaries on it). Anything else keeps C_k, which
-//! is always correct: keeping a region never changes the partition.
+//! Regions are examined in decreasing quality, a tie group at a time, against the *set* S of
+//! the strictly better regions kept so far. Each member keeps *arcs*, pieces of its boundary
+//! that together hold the boundary of S's union; a member whose arcs are all gone is interior
+//! and only matters as a cover. With A the members carrying arcs whose box meets C_k's box,
+//! C_k is hidden when (a) every piece of ∂C_k between consecutive common points with A lies
+//! strictly inside some member (any member), and (b) no arc of A meets C_k (its sample point
+//! strictly outside C_k and no common point of the two boundaries on it). Anything else keeps
+//! C_k, which is always correct: keeping a region never changes the partition.
 
 use crate::arrangement::candidates::{BBox, overlap};
 use crate::kernel::{
-    ConicKernel, Curve, Ellipse, IntersectionPoint, Param, Sample, SamplePoint, Side,
+    ConicKernel, Curve, Ellipse, EllipseRelation, IntersectionPoint, Param, Sample, SamplePoint,
+    Side, key_to_angle,
 };
 use std::cmp::Ordering;
+use std::ops::Range;
 
 /// A piece of a closed curve, by the exact parameters of its ends.
 enum Span {
@@ -59,23 +62,24 @@ impl Span {
     }
 }
 
-/// An arc of a member's boundary strictly inside no member of the visible set.
+/// A piece of a member's boundary that may bound the set's union: every point of the union's
+/// boundary lies on the closure of some member's arc (proofs/partition.md §7a).
 struct VisibleArc {
     span: Span,
     sample: SamplePoint,
 }
 
-/// A member of the visible set, with the arcs of its boundary on no other member's interior:
-/// together they hold every point of the boundary of the set's union but finitely many.
+/// A member of the visible set: a kept strictly better region, with its arcs (none once the
+/// union's boundary has left its curve: it then only covers).
 struct Member {
     curve: Curve,
     bbox: BBox,
     arcs: Vec<VisibleArc>,
 }
 
-/// What examining one region found: whether it is hidden, its visible arcs, and its common
-/// points with the members whose boxes meet its own (index into the set, points in order along
-/// the region).
+/// What examining one region found: whether it is hidden, its arcs, and its common points with
+/// the members carrying an arc whose box meets its own (index into the set, points in order
+/// along the region).
 struct Examined {
     hidden: bool,
     arcs: Vec<VisibleArc>,
@@ -111,8 +115,13 @@ pub(crate) fn hidden<K: ConicKernel + ?Sized>(
                 joining.push((e, x));
             }
         }
+        let first = set.len();
         for (e, x) in joining {
             join(kernel, &mut set, e, x);
+        }
+        let joined = first..set.len();
+        if joined.len() > 1 {
+            cut_tied(kernel, &mut set, joined);
         }
     }
     out
@@ -121,33 +130,34 @@ pub(crate) fn hidden<K: ConicKernel + ?Sized>(
 /// Rules (a) and (b) for region `e` against the visible set `set`.
 fn examine<K: ConicKernel + ?Sized>(kernel: &K, e: &Ellipse, set: &[Member]) -> Examined {
     let (curve, bbox) = (Curve::Ellipse(*e), e.bbox());
+    // Only members with an arc near C_k can bring the union's boundary to it.
+    let mut identical = false;
     let near: Vec<(usize, Vec<IntersectionPoint>)> = (0..set.len())
-        .filter(|&m| overlap(&set[m].bbox, &bbox))
+        .filter(|&m| !set[m].arcs.is_empty() && overlap(&set[m].bbox, &bbox))
         .map(|m| {
             let Curve::Ellipse(f) = set[m].curve else {
                 unreachable!("members are ellipses")
             };
-            (m, kernel.intersect_ellipses(e, &f).points)
+            let x = kernel.intersect_ellipses(e, &f);
+            identical |= x.relation == EllipseRelation::Identical;
+            (m, x.points)
         })
         .collect();
     let params: Vec<&Param> = (near.iter())
         .flat_map(|(_, pts)| pts.iter().map(|p| &p.on_first))
         .collect();
-    // Rule (a): the member that covered the previous piece is tried first.
-    let mut last = 0;
+    // Rule (a): each piece strictly inside some member, any member.
+    let mut cover = Cover::new(set, &bbox);
     let mut arcs = Vec::new();
     for (span, at) in pieces(kernel, &Span::Whole, params) {
         let sample = kernel.sample_point(&curve, &at);
-        let covering = (0..near.len())
-            .map(|t| (last + t) % near.len())
-            .find(|&t| kernel.side_at(&sample, &set[near[t].0].curve) == Side::Inside);
-        match covering {
-            Some(t) => last = t,
-            None => arcs.push(VisibleArc { span, sample }),
+        if !cover.covers(kernel, e, &at, &sample) {
+            arcs.push(VisibleArc { span, sample });
         }
     }
-    // Rule (b): no arc of a member reaches into C_k.
+    // Rule (b): no arc of a member reaches into C_k (an identical member's arcs lie on ∂C_k).
     let hidden = arcs.is_empty()
+        && !identical
         && near.iter().all(|(m, points)| {
             set[*m].arcs.iter().all(|arc| {
                 kernel.side_at(&arc.sample, &curve) == Side::Outside
@@ -157,37 +167,135 @@ fn examine<K: ConicKernel + ?Sized>(kernel: &K, e: &Ellipse, set: &[Member]) -> 
     Examined { hidden, arcs, near }
 }
 
-/// Adds a kept region to the set: the members' arcs are cut at their common points with it and
-/// the pieces strictly inside it dropped.
+/// The members that may strictly contain a point of C_k: those whose boxes meet C_k's, searched
+/// from the one that covered the previous piece, then those whose boxes hold the sample's
+/// approximate position. The positions only order the search: the kernel's exact side test
+/// decides, and a member missed keeps the region, which is always correct.
+struct Cover<'a> {
+    set: &'a [Member],
+    candidates: Vec<usize>,
+    last: Option<usize>,
+}
+
+impl<'a> Cover<'a> {
+    fn new(set: &'a [Member], bbox: &BBox) -> Self {
+        let candidates = (0..set.len())
+            .filter(|&m| overlap(&set[m].bbox, bbox))
+            .collect();
+        Cover {
+            set,
+            candidates,
+            last: None,
+        }
+    }
+
+    /// Whether the point `sample` of `e` at `at` is strictly inside some member.
+    fn covers<K: ConicKernel + ?Sized>(
+        &mut self,
+        kernel: &K,
+        e: &Ellipse,
+        at: &Sample,
+        sample: &SamplePoint,
+    ) -> bool {
+        let inside = |m: usize| kernel.side_at(sample, &self.set[m].curve) == Side::Inside;
+        if self.last.is_some_and(inside) {
+            return true;
+        }
+        let q = approximate_point(e, at);
+        let holds = |b: &BBox| b[0] <= q[0] && q[0] <= b[2] && b[1] <= q[1] && q[1] <= b[3];
+        let found = (self.candidates.iter().copied())
+            .filter(|&m| Some(m) != self.last && holds(&self.set[m].bbox))
+            .find(|&m| inside(m));
+        if found.is_some() {
+            self.last = found;
+        }
+        found.is_some()
+    }
+}
+
+/// The point of `e` at sample parameter `at`, in floating point (only to order a search).
+fn approximate_point(e: &Ellipse, at: &Sample) -> [f64; 2] {
+    let phi = match at {
+        Sample::Key(k) => key_to_angle(*k),
+        Sample::Exact(t) => 2.0 * t.to_f64().atan(),
+        Sample::Infinity => std::f64::consts::PI,
+    };
+    e.point(phi)
+}
+
+/// Adds a kept region to the set: the arcs of the members it was examined against (those with
+/// an arc near it) are cut at their common points with it and the pieces strictly inside it
+/// dropped.
 fn join<K: ConicKernel + ?Sized>(kernel: &K, set: &mut Vec<Member>, e: Ellipse, x: Examined) {
     let curve = Curve::Ellipse(e);
     for (m, points) in x.near {
-        let member = &mut set[m];
-        let mut arcs = Vec::with_capacity(member.arcs.len());
-        for arc in std::mem::take(&mut member.arcs) {
-            let inner: Vec<&Param> = (points.iter().map(|p| &p.on_second))
-                .filter(|p| arc.span.strictly_holds(kernel, p))
-                .collect();
-            if inner.is_empty() {
-                if kernel.side_at(&arc.sample, &curve) != Side::Inside {
-                    arcs.push(arc);
-                }
-                continue;
-            }
-            for (span, at) in pieces(kernel, &arc.span, inner) {
-                let sample = kernel.sample_point(&member.curve, &at);
-                if kernel.side_at(&sample, &curve) != Side::Inside {
-                    arcs.push(VisibleArc { span, sample });
-                }
-            }
-        }
-        member.arcs = arcs;
+        let params = points.iter().map(|p| &p.on_second).collect();
+        cut(kernel, &mut set[m], &curve, params);
     }
     set.push(Member {
         curve,
         bbox: e.bbox(),
         arcs: x.arcs,
     });
+}
+
+/// After a tie group has joined as `group` (indices into the set), its members' arcs are cut
+/// at their common points with each other: each was examined without the others, so its arcs
+/// may still run inside them. (Only for completeness: uncut arcs are sound, just longer.)
+fn cut_tied<K: ConicKernel + ?Sized>(kernel: &K, set: &mut [Member], group: Range<usize>) {
+    for a in group.clone() {
+        for b in a + 1..group.end {
+            let carries = |m: &Member| !m.arcs.is_empty();
+            if !(carries(&set[a]) || carries(&set[b])) || !overlap(&set[a].bbox, &set[b].bbox) {
+                continue;
+            }
+            let (Curve::Ellipse(ea), Curve::Ellipse(eb)) = (set[a].curve, set[b].curve) else {
+                unreachable!("members are ellipses")
+            };
+            let x = kernel.intersect_ellipses(&ea, &eb);
+            if x.relation == EllipseRelation::Identical {
+                continue;
+            }
+            let (ca, cb) = (set[a].curve, set[b].curve);
+            cut(
+                kernel,
+                &mut set[a],
+                &cb,
+                x.points.iter().map(|p| &p.on_first).collect(),
+            );
+            cut(
+                kernel,
+                &mut set[b],
+                &ca,
+                x.points.iter().map(|p| &p.on_second).collect(),
+            );
+        }
+    }
+}
+
+/// Cuts `member`'s arcs at `params` (its common points with the curve `by`, on its own curve)
+/// and drops the pieces strictly inside `by`: a piece between consecutive common points lies
+/// on one side of `by`, which its sample decides.
+fn cut<K: ConicKernel + ?Sized>(kernel: &K, member: &mut Member, by: &Curve, params: Vec<&Param>) {
+    let mut arcs = Vec::with_capacity(member.arcs.len());
+    for arc in std::mem::take(&mut member.arcs) {
+        let inner: Vec<&Param> = (params.iter().copied())
+            .filter(|p| arc.span.strictly_holds(kernel, p))
+            .collect();
+        if inner.is_empty() {
+            if kernel.side_at(&arc.sample, by) != Side::Inside {
+                arcs.push(arc);
+            }
+            continue;
+        }
+        for (span, at) in pieces(kernel, &arc.span, inner) {
+            let sample = kernel.sample_point(&member.curve, &at);
+            if kernel.side_at(&sample, by) != Side::Inside {
+                arcs.push(VisibleArc { span, sample });
+            }
+        }
+    }
+    member.arcs = arcs;
 }
 
 /// `span` cut at `cuts` (parameters strictly inside it, any order, repeats allowed), each piece
