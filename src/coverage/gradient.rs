@@ -147,12 +147,11 @@ pub(super) fn flux_over(
     }
 }
 
-/// The highest quality among the owners of `curves` (0 when empty).
-fn top_quality(p: &Partition, curves: impl Iterator<Item = usize>) -> f64 {
-    curves
-        .flat_map(|c| p.arrangement.curves[c].owners.iter())
-        .map(|&i| p.quality[i])
-        .fold(0.0, f64::max)
+/// Per curve of the arrangement, the highest quality among its owners (0 when none).
+fn curve_tops(p: &Partition) -> Vec<f64> {
+    (p.arrangement.curves.iter())
+        .map(|c| c.owners.iter().map(|&i| p.quality[i]).fold(0.0, f64::max))
+        .collect()
 }
 
 /// The density as the flux integrals read it: its constant value (`None`: not constant) and
@@ -174,6 +173,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
     let arr = &p.arrangement;
     let (density, local_density) = densities(p, swarm);
     let d: &dyn Density = &local_density;
+    let tops = curve_tops(p);
     (0..swarm.agents.len())
         .map(|i| {
             let mut right = [0.0; 6];
@@ -199,7 +199,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                 }
                 // Outward, the swept region is covered by `inside` ∪ {i}; inward (only for
                 // identical footprints) it stays covered by the other owners.
-                let m_out = top_quality(p, arr.inside(ed).iter().map(|&c| c as usize));
+                let m_out = (arr.inside(ed).iter()).fold(0.0, |m, &c| tops[c as usize].max(m));
                 let others = owners
                     .iter()
                     .filter(|&&j| j != i)

@@ -262,16 +262,65 @@ struct Input<'a> {
 struct Labeller<'a> {
     arr: &'a Arrangement,
     quality: &'a [f64],
+    /// Per curve, the best quality among its owners and how many attain it.
+    tops: Vec<Top>,
     common: BTreeMap<Vec<usize>, usize>,
+}
+
+/// The best quality among some agents, how many attain it, and the first of them met.
+#[derive(Debug, Clone, Copy)]
+struct Top {
+    best: f64,
+    count: usize,
+    first: usize,
+}
+
+impl Top {
+    const NONE: Top = Top {
+        best: f64::NEG_INFINITY,
+        count: 0,
+        first: 0,
+    };
+
+    /// `self` with the agents of `other` added (a quality that is not a number is never best).
+    fn with(self, other: Top) -> Top {
+        if other.count == 0 {
+            self
+        } else if other.best > self.best || (self.count == 0 && other.best == self.best) {
+            other
+        } else if other.best == self.best {
+            Top {
+                count: self.count + other.count,
+                ..self
+            }
+        } else {
+            self
+        }
+    }
+
+    /// The best of `agents` with qualities `quality`.
+    fn of(agents: &[usize], quality: &[f64]) -> Top {
+        (agents.iter()).fold(Top::NONE, |t, &i| {
+            t.with(Top {
+                best: quality[i],
+                count: usize::from(!quality[i].is_nan()),
+                first: i,
+            })
+        })
+    }
 }
 
 impl Labeller<'_> {
     /// The labels `[left, right]` of every sub-arc of `arr`, and the common regions, numbered in
     /// order of their agent lists.
     fn label(arr: &Arrangement, quality: &[f64]) -> (Vec<[Label; 2]>, Vec<CommonRegion>) {
+        let tops = (arr.curves.iter())
+            .map(|c| Top::of(&c.owners, quality))
+            .collect();
         let mut lab = Labeller {
             arr,
             quality,
+            tops,
             common: BTreeMap::new(),
         };
         let mut sides: Vec<[Label; 2]> = (0..arr.edges.len()).map(|e| lab.sides(e)).collect();
@@ -294,38 +343,37 @@ impl Labeller<'_> {
 
     /// The labels of the two sides of sub-arc `e`.
     fn sides(&mut self, e: usize) -> [Label; 2] {
-        let ed = &self.arr.edges[e];
-        let inside = self.arr.inside(e).iter().map(|&c| c as usize);
-        match (ed.placement, self.arr.curves[ed.curve].curve) {
+        let arr = self.arr;
+        let ed = &arr.edges[e];
+        let inside = arr.inside(e);
+        let top = |tops: &[Top]| (inside.iter()).fold(Top::NONE, |t, &c| t.with(tops[c as usize]));
+        match (ed.placement, arr.curves[ed.curve].curve) {
             (Placement::Outside, _) => [Label::Outside, Label::Outside],
-            (Placement::Boundary, _) => [self.of(inside), Label::Outside],
-            (Placement::Inside, Curve::Ellipse(_)) => [
-                self.of(inside.clone().chain(std::iter::once(ed.curve))),
-                self.of(inside),
-            ],
+            (Placement::Boundary, _) => [self.of(top(&self.tops), inside, None), Label::Outside],
+            (Placement::Inside, Curve::Ellipse(_)) => {
+                let right = top(&self.tops);
+                let left = right.with(self.tops[ed.curve]);
+                [
+                    self.of(left, inside, Some(ed.curve)),
+                    self.of(right, inside, None),
+                ]
+            }
             (Placement::Inside, Curve::Segment(_)) => unreachable!("segments lie on ∂Ω"),
         }
     }
 
-    /// The label of the points inside exactly `curves`.
-    fn of(&mut self, curves: impl Iterator<Item = usize> + Clone) -> Label {
-        let owners = curves.flat_map(|c| self.arr.curves[c].owners.iter().copied());
-        // One pass for the best quality and how many agents attain it; the tied agents are
-        // collected only for a common region (rare).
-        let (mut best, mut count, mut first) = (f64::NEG_INFINITY, 0usize, 0usize);
-        for i in owners.clone() {
-            let f = self.quality[i];
-            if f > best || (count == 0 && f == best) {
-                (best, count, first) = (f, 1, i);
-            } else if f == best {
-                count += 1;
-            }
-        }
-        match count {
+    /// The label of the points inside exactly the curves `inside` (and `extra`), whose owners'
+    /// best quality is `top`: the tied agents are collected only for a common region (rare).
+    fn of(&mut self, top: Top, inside: &[u32], extra: Option<usize>) -> Label {
+        match top.count {
             0 => Label::Neutral,
-            1 => Label::Cell(first),
+            1 => Label::Cell(top.first),
             _ => {
-                let mut tied: Vec<usize> = owners.filter(|&i| self.quality[i] == best).collect();
+                let curves = inside.iter().map(|&c| c as usize).chain(extra);
+                let mut tied: Vec<usize> = (curves.flat_map(|c| self.arr.curves[c].owners.iter()))
+                    .copied()
+                    .filter(|&i| self.quality[i] == top.best)
+                    .collect();
                 tied.sort_unstable();
                 let n = self.common.len();
                 Label::Common(*self.common.entry(tied).or_insert(n))
