@@ -8,15 +8,12 @@ use super::camera::BoundaryVelocity;
 use super::density::Density;
 use super::frame::FrameDensity;
 use super::integrals::ArcSpan;
-use super::local::discs_overlap;
+use super::local::{Probe, regions_meet};
 use super::partition::Partition;
 use super::quadrature::{self, ArcPath, Factor, Path};
 use super::swarm::Swarm;
 use crate::arrangement::Placement;
-use crate::arrangement::candidates::overlap;
-use crate::kernel::{
-    ConicKernel, Curve, Ellipse, EllipseRelation, Kernel, Sample, SamplePoint, Side,
-};
+use crate::kernel::{ConicKernel, Curve, Ellipse, Kernel, Side};
 
 /// ∂H/∂X_i for one agent, in the order `[x, y, z, θ, h, δ]`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -593,36 +590,15 @@ fn hidden_neighbors(p: &Partition, out: &mut [Vec<usize>]) {
         Curve::Ellipse(e) => Some((e, &c.owners[..])),
         Curve::Segment(_) => None,
     });
-    let kept: Vec<(Ellipse, &[usize])> = kept.collect();
-    let hidden: Vec<(Ellipse, &[usize])> = (p.hidden.iter())
-        .map(|(i, e)| (*e, std::slice::from_ref(i)))
+    let kept: Vec<(Probe, &[usize])> = kept.map(|(e, o)| (Probe::new(&kernel, e), o)).collect();
+    let hidden: Vec<(Probe, &[usize])> = (p.hidden.iter())
+        .map(|(i, e)| (Probe::new(&kernel, *e), std::slice::from_ref(i)))
         .collect();
-    // A few exact points of each boundary first: one inside or on the other region settles
-    // most pairs of a crowded swarm without intersecting the curves.
-    let points = |e: &Ellipse| {
-        let at = [
-            Sample::Key(0.0),
-            Sample::Key(1.0),
-            Sample::Key(-1.0),
-            Sample::Infinity,
-        ];
-        at.map(|a| kernel.sample_point(&Curve::Ellipse(*e), &a))
-    };
-    let meets = |a: &Ellipse, pa: &[SamplePoint; 4], b: &Ellipse| {
-        discs_overlap(a, b)
-            || pa
-                .iter()
-                .any(|q| kernel.side_at(q, &Curve::Ellipse(*b)) != Side::Outside)
-            || kernel.intersect_ellipses(a, b).relation != EllipseRelation::Disjoint
-    };
-    for (k, (h, eh)) in p.hidden.iter().enumerate() {
-        let (bh, ph) = (eh.bbox(), points(eh));
+    for (k, (h, _)) in p.hidden.iter().enumerate() {
+        let probe = &hidden[k].0;
         // Each pair once: the kept regions, and the hidden ones after this one.
         for (e, owners) in kept.iter().chain(&hidden[k + 1..]) {
-            if owners.contains(h) || !overlap(&bh, &e.bbox()) {
-                continue;
-            }
-            if meets(eh, &ph, e) {
+            if !owners.contains(h) && regions_meet(&kernel, probe, e) {
                 for &j in *owners {
                     out[*h].push(j);
                     out[j].push(*h);

@@ -5,8 +5,8 @@
 use super::gradient::{AgentGradient, gradient};
 use super::partition::Partition;
 use super::swarm::Swarm;
-use crate::arrangement::candidates::{overlap, overlapping_pairs};
-use crate::kernel::{ConicKernel, Ellipse, EllipseRelation};
+use crate::arrangement::candidates::{BBox, overlap, overlapping_pairs};
+use crate::kernel::{ConicKernel, Curve, Ellipse, EllipseRelation, Sample, SamplePoint, Side};
 
 /// What agent i computes on its own.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,20 +25,46 @@ pub struct LocalView {
     pub gradient: AgentGradient,
 }
 
+/// A guaranteed region as [`regions_meet`] tests it: its box and four exact points of its
+/// boundary, made once per region and reused for every pair.
+pub(crate) struct Probe {
+    ellipse: Ellipse,
+    bbox: BBox,
+    points: [SamplePoint; 4],
+}
+
+impl Probe {
+    pub(crate) fn new<K: ConicKernel + ?Sized>(kernel: &K, ellipse: Ellipse) -> Probe {
+        let at = [
+            Sample::Key(0.0),
+            Sample::Key(1.0),
+            Sample::Key(-1.0),
+            Sample::Infinity,
+        ];
+        Probe {
+            ellipse,
+            bbox: ellipse.bbox(),
+            points: at.map(|a| kernel.sample_point(&Curve::Ellipse(ellipse), &a)),
+        }
+    }
+}
+
 /// Whether two guaranteed regions (closed ellipses) meet, decided exactly: disjoint bounding
 /// boxes never meet; regions whose inscribed discs about their centres overlap with a margin
-/// far above the rounding of the test do; the kernel decides the rest.
-fn regions_meet<K: ConicKernel + ?Sized>(kernel: &K, a: &Ellipse, b: &Ellipse) -> bool {
-    if !overlap(&a.bbox(), &b.bbox()) {
+/// far above the rounding of the test do, and so do regions with a boundary point of one inside
+/// or on the other (settling most pairs of a crowded swarm without the pair's quartic); the
+/// kernel's relation decides the rest.
+pub(crate) fn regions_meet<K: ConicKernel + ?Sized>(kernel: &K, a: &Probe, b: &Probe) -> bool {
+    if !overlap(&a.bbox, &b.bbox) {
         return false;
     }
-    if discs_overlap(a, b) {
-        return true;
-    }
-    !matches!(
-        kernel.intersect_ellipses(a, b).relation,
-        EllipseRelation::Disjoint
-    )
+    let touches = |p: &Probe, q: &Probe| {
+        (p.points.iter()).any(|s| kernel.side_at(s, &Curve::Ellipse(q.ellipse)) != Side::Outside)
+    };
+    discs_overlap(&a.ellipse, &b.ellipse)
+        || touches(a, b)
+        || touches(b, a)
+        || kernel.intersect_ellipses(&a.ellipse, &b.ellipse).relation != EllipseRelation::Disjoint
 }
 
 /// Whether the discs of radius σ_min (certified to lie in each ellipse) about the two centres
@@ -58,9 +84,12 @@ pub fn neighbors_of<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K
     let Some(own) = ellipses[i] else {
         return Vec::new();
     };
+    let own = Probe::new(kernel, own);
     (0..swarm.agents.len())
         .filter(|&j| j != i)
-        .filter(|&j| ellipses[j].is_some_and(|e| regions_meet(kernel, &own, &e)))
+        .filter(|&j| {
+            ellipses[j].is_some_and(|e| regions_meet(kernel, &own, &Probe::new(kernel, e)))
+        })
         .collect()
 }
 
@@ -71,15 +100,14 @@ pub fn neighbor_lists<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec
     let present: Vec<usize> = (0..ellipses.len())
         .filter(|&i| ellipses[i].is_some())
         .collect();
-    let boxes: Vec<_> = present
-        .iter()
-        .map(|&i| ellipses[i].expect("present").bbox())
+    let probes: Vec<Probe> = (present.iter())
+        .map(|&i| Probe::new(kernel, ellipses[i].expect("present")))
         .collect();
+    let boxes: Vec<BBox> = probes.iter().map(|p| p.bbox).collect();
     let mut neighbors = vec![Vec::new(); ellipses.len()];
     for (a, b) in overlapping_pairs(&boxes) {
         let (i, j) = (present[a], present[b]);
-        let (ei, ej) = (ellipses[i].expect("present"), ellipses[j].expect("present"));
-        if regions_meet(kernel, &ei, &ej) {
+        if regions_meet(kernel, &probes[a], &probes[b]) {
             neighbors[i].push(j);
             neighbors[j].push(i);
         }
