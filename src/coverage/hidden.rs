@@ -32,6 +32,19 @@ enum Span {
 }
 
 impl Span {
+    /// The angles of its ends, φ₁ ≤ φ₂ (from the keys' enclosure midpoints).
+    fn angles(&self) -> [f64; 2] {
+        use std::f64::consts::PI;
+        match self {
+            Span::Whole => [-PI, PI],
+            Span::Between(a, b) => [key_to_angle(a.key()), key_to_angle(b.key())],
+            Span::Wrapping(last, first) => [
+                key_to_angle(last.key()),
+                key_to_angle(first.key()) + 2.0 * PI,
+            ],
+        }
+    }
+
     /// Whether parameter `p` lies on the closed piece.
     fn holds<K: ConicKernel + ?Sized>(&self, kernel: &K, p: &Param) -> bool {
         match self {
@@ -73,8 +86,22 @@ struct VisibleArc {
 /// union's boundary has left its curve: it then only covers).
 struct Member {
     curve: Curve,
+    agent: usize,
     bbox: BBox,
     arcs: Vec<VisibleArc>,
+}
+
+/// Prototype (side branch): a finished piece of the partition's boundary, a piece of the
+/// boundary of `owner`'s region with that region's label on its left and the first worse
+/// region to cover it (`None`: none) on its right, by its parameter range.
+#[derive(Debug, Clone)]
+pub struct Boundary {
+    /// The agent whose region's boundary it is.
+    pub owner: usize,
+    /// The agent whose region covers it from outside (`None`: nothing does).
+    pub right: Option<usize>,
+    /// Angles φ₁ ≤ φ₂ of its ends (key enclosure midpoints).
+    pub angles: [f64; 2],
 }
 
 /// What examining one region found: whether it is hidden, its arcs, and its common points with
@@ -89,10 +116,30 @@ struct Examined {
 /// For each agent, whether its guaranteed region (`None`: empty) is hidden by strictly better
 /// ones. Qualities are compared as the labeller compares them (`>` and `==` on `f64`); with a
 /// quality that is not finite nothing is hidden.
-pub(crate) fn hidden<K: ConicKernel + ?Sized>(
+pub fn hidden<K: ConicKernel + ?Sized>(
     kernel: &K,
     ellipses: &[Option<Ellipse>],
     quality: &[f64],
+) -> Vec<bool> {
+    hidden_recording(kernel, ellipses, quality, &mut None)
+}
+
+/// Prototype (side branch): the hidden flags and every finished boundary piece.
+pub fn visible_boundary<K: ConicKernel + ?Sized>(
+    kernel: &K,
+    ellipses: &[Option<Ellipse>],
+    quality: &[f64],
+) -> (Vec<bool>, Vec<Boundary>) {
+    let mut rec = Some(Vec::new());
+    let h = hidden_recording(kernel, ellipses, quality, &mut rec);
+    (h, rec.expect("set"))
+}
+
+fn hidden_recording<K: ConicKernel + ?Sized>(
+    kernel: &K,
+    ellipses: &[Option<Ellipse>],
+    quality: &[f64],
+    rec: &mut Option<Vec<Boundary>>,
 ) -> Vec<bool> {
     let mut out = vec![false; ellipses.len()];
     if quality.iter().any(|q| !q.is_finite()) {
@@ -112,16 +159,27 @@ pub(crate) fn hidden<K: ConicKernel + ?Sized>(
             if x.hidden {
                 out[k] = true;
             } else {
-                joining.push((e, x));
+                joining.push((k, e, x));
             }
         }
         let first = set.len();
-        for (e, x) in joining {
-            join(kernel, &mut set, e, x);
+        for (k, e, x) in joining {
+            join(kernel, &mut set, k, e, x, rec);
         }
         let joined = first..set.len();
         if joined.len() > 1 {
-            cut_tied(kernel, &mut set, joined);
+            cut_tied(kernel, &mut set, joined, rec);
+        }
+    }
+    if let Some(r) = rec {
+        for m in &set {
+            for arc in &m.arcs {
+                r.push(Boundary {
+                    owner: m.agent,
+                    right: None,
+                    angles: arc.span.angles(),
+                });
+            }
         }
     }
     out
@@ -226,14 +284,22 @@ fn approximate_point(e: &Ellipse, at: &Sample) -> [f64; 2] {
 /// Adds a kept region to the set: the arcs of the members it was examined against (those with
 /// an arc near it) are cut at their common points with it and the pieces strictly inside it
 /// dropped.
-fn join<K: ConicKernel + ?Sized>(kernel: &K, set: &mut Vec<Member>, e: Ellipse, x: Examined) {
+fn join<K: ConicKernel + ?Sized>(
+    kernel: &K,
+    set: &mut Vec<Member>,
+    agent: usize,
+    e: Ellipse,
+    x: Examined,
+    rec: &mut Option<Vec<Boundary>>,
+) {
     let curve = Curve::Ellipse(e);
     for (m, points) in x.near {
         let params = points.iter().map(|p| &p.on_second).collect();
-        cut(kernel, &mut set[m], &curve, params);
+        cut(kernel, &mut set[m], &curve, agent, params, rec);
     }
     set.push(Member {
         curve,
+        agent,
         bbox: e.bbox(),
         arcs: x.arcs,
     });
@@ -242,7 +308,12 @@ fn join<K: ConicKernel + ?Sized>(kernel: &K, set: &mut Vec<Member>, e: Ellipse, 
 /// After a tie group has joined as `group` (indices into the set), its members' arcs are cut
 /// at their common points with each other: each was examined without the others, so its arcs
 /// may still run inside them. (Only for completeness: uncut arcs are sound, just longer.)
-fn cut_tied<K: ConicKernel + ?Sized>(kernel: &K, set: &mut [Member], group: Range<usize>) {
+fn cut_tied<K: ConicKernel + ?Sized>(
+    kernel: &K,
+    set: &mut [Member],
+    group: Range<usize>,
+    rec: &mut Option<Vec<Boundary>>,
+) {
     for a in group.clone() {
         for b in a + 1..group.end {
             let carries = |m: &Member| !m.arcs.is_empty();
@@ -257,18 +328,11 @@ fn cut_tied<K: ConicKernel + ?Sized>(kernel: &K, set: &mut [Member], group: Rang
                 continue;
             }
             let (ca, cb) = (set[a].curve, set[b].curve);
-            cut(
-                kernel,
-                &mut set[a],
-                &cb,
-                x.points.iter().map(|p| &p.on_first).collect(),
-            );
-            cut(
-                kernel,
-                &mut set[b],
-                &ca,
-                x.points.iter().map(|p| &p.on_second).collect(),
-            );
+            let (ga, gb) = (set[a].agent, set[b].agent);
+            let on_a = x.points.iter().map(|p| &p.on_first).collect();
+            cut(kernel, &mut set[a], &cb, gb, on_a, rec);
+            let on_b = x.points.iter().map(|p| &p.on_second).collect();
+            cut(kernel, &mut set[b], &ca, ga, on_b, rec);
         }
     }
 }
@@ -276,8 +340,24 @@ fn cut_tied<K: ConicKernel + ?Sized>(kernel: &K, set: &mut [Member], group: Rang
 /// Cuts `member`'s arcs at `params` (its common points with the curve `by`, on its own curve)
 /// and drops the pieces strictly inside `by`: a piece between consecutive common points lies
 /// on one side of `by`, which its sample decides.
-fn cut<K: ConicKernel + ?Sized>(kernel: &K, member: &mut Member, by: &Curve, params: Vec<&Param>) {
+fn cut<K: ConicKernel + ?Sized>(
+    kernel: &K,
+    member: &mut Member,
+    by: &Curve,
+    by_agent: usize,
+    params: Vec<&Param>,
+    rec: &mut Option<Vec<Boundary>>,
+) {
     let mut arcs = Vec::with_capacity(member.arcs.len());
+    let mut done = |span: &Span| {
+        if let Some(r) = rec.as_mut() {
+            r.push(Boundary {
+                owner: member.agent,
+                right: Some(by_agent),
+                angles: span.angles(),
+            });
+        }
+    };
     for arc in std::mem::take(&mut member.arcs) {
         let inner: Vec<&Param> = (params.iter().copied())
             .filter(|p| arc.span.strictly_holds(kernel, p))
@@ -285,6 +365,8 @@ fn cut<K: ConicKernel + ?Sized>(kernel: &K, member: &mut Member, by: &Curve, par
         if inner.is_empty() {
             if kernel.side_at(&arc.sample, by) != Side::Inside {
                 arcs.push(arc);
+            } else {
+                done(&arc.span);
             }
             continue;
         }
@@ -292,6 +374,8 @@ fn cut<K: ConicKernel + ?Sized>(kernel: &K, member: &mut Member, by: &Curve, par
             let sample = kernel.sample_point(&member.curve, &at);
             if kernel.side_at(&sample, by) != Side::Inside {
                 arcs.push(VisibleArc { span, sample });
+            } else {
+                done(&span);
             }
         }
     }

@@ -8,7 +8,7 @@ pub mod density;
 pub mod frame;
 pub mod gradient;
 pub mod gradient_paper;
-mod hidden;
+pub mod hidden;
 pub mod integrals;
 mod invariants;
 pub mod local;
