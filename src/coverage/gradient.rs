@@ -171,6 +171,8 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
     let (density, local_density) = densities(p, swarm);
     let d: &dyn Density = &local_density;
     let tops = curve_tops(p);
+    // Non-increasing tops: a containment list's first curve has its highest quality.
+    let by_quality = tops.windows(2).all(|w| w[0] >= w[1]);
     (0..swarm.agents.len())
         .map(|i| {
             let mut right = [0.0; 6];
@@ -196,7 +198,11 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
                 }
                 // Outward, the swept region is covered by `inside` ∪ {i}; inward (only for
                 // identical footprints) it stays covered by the other owners.
-                let m_out = (arr.inside(ed).iter()).fold(0.0, |m, &c| tops[c as usize].max(m));
+                let inside = arr.inside(ed);
+                let m_out = match inside.first() {
+                    Some(&c) if by_quality => tops[c as usize],
+                    _ => inside.iter().fold(0.0, |m, &c| tops[c as usize].max(m)),
+                };
                 let others = owners
                     .iter()
                     .filter(|&&j| j != i)

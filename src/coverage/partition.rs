@@ -264,6 +264,9 @@ struct Labeller<'a> {
     quality: &'a [f64],
     /// Per curve, the best quality among its owners and how many attain it.
     tops: Vec<Top>,
+    /// Whether the ellipse curves come in decreasing order of their best quality, each with an
+    /// owner of a quality that is a number ([`by_quality`]).
+    by_quality: bool,
     common: BTreeMap<Vec<usize>, usize>,
 }
 
@@ -310,16 +313,35 @@ impl Top {
     }
 }
 
+/// Whether `tops` (each curve's best quality, `None`: no owner with a quality that is a number)
+/// are all numbers, in non-increasing order: then the first curve of an increasing containment
+/// list carries its best quality, and the curves tied with it follow at once.
+fn by_quality(mut tops: impl Iterator<Item = Option<f64>>) -> bool {
+    let mut prev = f64::INFINITY;
+    tops.all(|t| t.is_some_and(|f| !f.is_nan() && f <= std::mem::replace(&mut prev, f)))
+}
+
 impl Labeller<'_> {
     /// The labels `[left, right]` of every sub-arc of `arr`, and the common regions, numbered in
     /// order of their agent lists.
     fn label(arr: &Arrangement, quality: &[f64]) -> (Vec<[Label; 2]>, Vec<CommonRegion>) {
-        let tops = (arr.curves.iter())
+        let tops: Vec<Top> = (arr.curves.iter())
             .map(|c| Top::of(&c.owners, quality))
             .collect();
+        let ellipses = arr
+            .curves
+            .iter()
+            .filter(|c| c.region_edge.is_none())
+            .count();
+        let by_quality = by_quality(
+            tops[..ellipses]
+                .iter()
+                .map(|t| (t.count > 0).then_some(t.best)),
+        );
         let mut lab = Labeller {
             arr,
             quality,
+            by_quality,
             tops,
             common: BTreeMap::new(),
         };
@@ -346,7 +368,16 @@ impl Labeller<'_> {
         let arr = self.arr;
         let ed = &arr.edges[e];
         let inside = arr.inside(e);
-        let top = |tops: &[Top]| (inside.iter()).fold(Top::NONE, |t, &c| t.with(tops[c as usize]));
+        let top = |tops: &[Top]| {
+            let tops = inside.iter().map(|&c| tops[c as usize]);
+            if self.by_quality {
+                // Containment lists are increasing, so their best curves come first.
+                let first = tops.clone().next().map_or(f64::NAN, |t| t.best);
+                (tops.take_while(|t| t.best == first)).fold(Top::NONE, Top::with)
+            } else {
+                tops.fold(Top::NONE, Top::with)
+            }
+        };
         match (ed.placement, arr.curves[ed.curve].curve) {
             (Placement::Outside, _) => [Label::Outside, Label::Outside],
             (Placement::Boundary, _) => [self.of(top(&self.tops), inside, None), Label::Outside],
@@ -467,10 +498,16 @@ impl Partition {
             }
             _ => vec![false; input.ellipses.len()],
         };
-        let owned: Vec<_> = (input.ellipses.iter().enumerate())
+        let mut owned: Vec<_> = (input.ellipses.iter().enumerate())
             .filter(|&(i, _)| !hidden[i])
             .filter_map(|(i, e)| e.map(|e| (e, i)))
             .collect();
+        if method == PartitionMethod::Visible {
+            // Curves in decreasing quality: a sub-arc's best containing curve is then the first
+            // of its containment list (the Labeller and the gradient read no further).
+            let q = &input.quality;
+            owned.sort_by(|a, b| q[b.1].total_cmp(&q[a.1]).then(a.1.cmp(&b.1)));
+        }
         let hidden = (input.ellipses.iter().enumerate())
             .filter(|&(i, _)| hidden[i])
             .filter_map(|(i, e)| e.map(|e| (i, e)))
