@@ -24,6 +24,11 @@ use std::sync::Arc;
 /// are drawn too, so quality is not tied to footprint size and small swarms already hide some
 /// regions under better ones.
 fn launched(seed: u64, n: usize) -> Swarm {
+    launched_at(seed, n, [1.4, 1.1])
+}
+
+/// [`launched`] from the point `at`.
+fn launched_at(seed: u64, n: usize, at: [f64; 2]) -> Swarm {
     let mut rng = Rng::new(seed);
     let deg = PI / 180.0;
     let agents = (0..n)
@@ -33,8 +38,8 @@ fn launched(seed: u64, n: usize) -> Swarm {
             limits.delta_max = rng.range(35.0 * deg, 70.0 * deg);
             let (d, a) = (0.15 * rng.next_f64().sqrt(), rng.range(-PI, PI));
             let state = AgentState {
-                x: 1.4 + d * a.cos(),
-                y: 1.1 + d * a.sin(),
+                x: at[0] + d * a.cos(),
+                y: at[1] + d * a.sin(),
                 z: rng.range(0.8, 1.6),
                 theta: rng.range(-PI, PI),
                 h: rng.range(-0.3, 0.3),
@@ -327,4 +332,62 @@ fn visible_partition_equals_the_full_one_heavy() {
         s.density = mixture();
         agree(&s);
     }
+}
+
+/// The visible step (prototype) against the full partition and its gradient, where it does not
+/// fall back; returns whether it ran.
+fn step_agrees(s: &Swarm) -> bool {
+    let k = Kernel::new();
+    let Some(v) = ptzcov::coverage::visible::visible_step(s, &k) else {
+        return false;
+    };
+    let f = Partition::with_method(s, &k, PartitionMethod::Full);
+    close("H", v.objective, f.objective());
+    close("neutral area", v.neutral_area, f.neutral_area());
+    for (what, a, b) in [
+        ("cell area", &v.cell_area, f.cell_area()),
+        ("cell mass", &v.cell_mass, f.cell_mass()),
+    ] {
+        for (i, (x, y)) in a.iter().zip(b).enumerate() {
+            close(&format!("{what} {i}"), *x, *y);
+        }
+    }
+    for (i, (gv, gf)) in v.gradient.iter().zip(gradient(&f, s)).enumerate() {
+        for (a, b) in [
+            (gv.right, gf.right),
+            (gv.left, gf.left),
+            (gv.value, gf.value),
+        ] {
+            for c in 0..6 {
+                close(&format!("gradient of agent {i}, state {c}"), a[c], b[c]);
+            }
+        }
+    }
+    true
+}
+
+#[test]
+fn visible_step_equals_the_full_partition() {
+    let mut ran = 0;
+    for (seed, n) in [(1, 12), (2, 25), (3, 40), (4, 60)] {
+        ran += usize::from(step_agrees(&launched(seed, n)));
+    }
+    // Launched near Ω's boundary: pieces cut by its edges, edge pieces inside regions.
+    for (seed, at) in [(5, [0.3, 1.1]), (6, [1.4, 0.15]), (7, [2.5, 2.0])] {
+        ran += usize::from(step_agrees(&launched_at(seed, 30, at)));
+    }
+    for seed in 0..4 {
+        ran += usize::from(step_agrees(&random_swarm(100 + seed, 8)));
+    }
+    let mut s = launched(9, 15);
+    s.density = mixture();
+    ran += usize::from(step_agrees(&s));
+    for (seed, gap) in [(1, 0.0), (2, -0.05), (3, 1e-9)] {
+        step_agrees(&near_tangent_swarm(seed, gap, 3));
+    }
+    // Ties and duplicates fall back (None) or agree.
+    for seed in 0..3 {
+        step_agrees(&with_ties_and_duplicates(launched(20 + seed, 12), seed));
+    }
+    assert!(ran >= 10, "the visible step ran on {ran} swarms only");
 }

@@ -251,7 +251,7 @@ pub fn gradient(p: &Partition, swarm: &Swarm) -> Vec<AgentGradient> {
 }
 
 /// Component-wise steepest ascent between the two one-sided derivatives.
-fn steepest(right: &[f64; 6], left: &[f64; 6]) -> [f64; 6] {
+pub(super) fn steepest(right: &[f64; 6], left: &[f64; 6]) -> [f64; 6] {
     std::array::from_fn(|k| {
         let (r, l) = (right[k], left[k]);
         if r == l || (r > 0.0 && r >= -l) {

@@ -21,32 +21,37 @@ use crate::kernel::{
 use std::cmp::Ordering;
 use std::ops::Range;
 
+/// An end of a piece: a common point of its curve with the curve `by`, by its exact parameter
+/// on its own curve.
+#[derive(Debug, Clone)]
+pub struct End {
+    /// The parameter on the piece's curve.
+    pub p: Param,
+    /// The other curve through the point.
+    pub by: Curve,
+}
+
+impl std::ops::Deref for End {
+    type Target = Param;
+    fn deref(&self) -> &Param {
+        &self.p
+    }
+}
+
 /// A piece of a closed curve, by the exact parameters of its ends.
-enum Span {
+#[derive(Debug, Clone)]
+pub enum Span {
     /// The whole curve (it meets nothing).
     Whole,
     /// From the first parameter to the second, increasing.
-    Between(Param, Param),
+    Between(End, End),
     /// After the first parameter or before the second (the piece through φ = π).
-    Wrapping(Param, Param),
+    Wrapping(End, End),
 }
 
 impl Span {
-    /// The angles of its ends, φ₁ ≤ φ₂ (from the keys' enclosure midpoints).
-    fn angles(&self) -> [f64; 2] {
-        use std::f64::consts::PI;
-        match self {
-            Span::Whole => [-PI, PI],
-            Span::Between(a, b) => [key_to_angle(a.key()), key_to_angle(b.key())],
-            Span::Wrapping(last, first) => [
-                key_to_angle(last.key()),
-                key_to_angle(first.key()) + 2.0 * PI,
-            ],
-        }
-    }
-
     /// Whether parameter `p` lies on the closed piece.
-    fn holds<K: ConicKernel + ?Sized>(&self, kernel: &K, p: &Param) -> bool {
+    pub(super) fn holds<K: ConicKernel + ?Sized>(&self, kernel: &K, p: &Param) -> bool {
         match self {
             Span::Whole => true,
             Span::Between(a, b) => {
@@ -61,7 +66,7 @@ impl Span {
     }
 
     /// Whether parameter `p` lies strictly inside the piece (not at an end).
-    fn strictly_holds<K: ConicKernel + ?Sized>(&self, kernel: &K, p: &Param) -> bool {
+    pub(super) fn strictly_holds<K: ConicKernel + ?Sized>(&self, kernel: &K, p: &Param) -> bool {
         match self {
             Span::Whole => true,
             Span::Between(a, b) => {
@@ -100,14 +105,26 @@ pub struct Boundary {
     pub owner: usize,
     /// The agent whose region covers it from outside (`None`: nothing does).
     pub right: Option<usize>,
-    /// Angles φ₁ ≤ φ₂ of its ends (key enclosure midpoints).
-    pub angles: [f64; 2],
+    /// Its span on the owner's boundary.
+    pub span: Span,
+}
+
+/// Prototype (side branch): the finished boundary pieces, and whether anything degenerate was
+/// met that the pieces do not describe exactly (a vertex of three curves, a sample on a
+/// member's boundary without a strict cover): then the caller must fall back.
+#[derive(Debug, Default)]
+pub struct Recorder {
+    /// The finished pieces.
+    pub pieces: Vec<Boundary>,
+    /// Whether the pieces may be wrong.
+    pub degenerate: bool,
 }
 
 /// What examining one region found: whether it is hidden, its arcs, and its common points with
 /// the members carrying an arc whose box meets its own (index into the set, points in order
 /// along the region).
 struct Examined {
+    degenerate: bool,
     hidden: bool,
     arcs: Vec<VisibleArc>,
     near: Vec<(usize, Vec<IntersectionPoint>)>,
@@ -129,8 +146,8 @@ pub fn visible_boundary<K: ConicKernel + ?Sized>(
     kernel: &K,
     ellipses: &[Option<Ellipse>],
     quality: &[f64],
-) -> (Vec<bool>, Vec<Boundary>) {
-    let mut rec = Some(Vec::new());
+) -> (Vec<bool>, Recorder) {
+    let mut rec = Some(Recorder::default());
     let h = hidden_recording(kernel, ellipses, quality, &mut rec);
     (h, rec.expect("set"))
 }
@@ -139,7 +156,7 @@ fn hidden_recording<K: ConicKernel + ?Sized>(
     kernel: &K,
     ellipses: &[Option<Ellipse>],
     quality: &[f64],
-    rec: &mut Option<Vec<Boundary>>,
+    rec: &mut Option<Recorder>,
 ) -> Vec<bool> {
     let mut out = vec![false; ellipses.len()];
     if quality.iter().any(|q| !q.is_finite()) {
@@ -155,7 +172,10 @@ fn hidden_recording<K: ConicKernel + ?Sized>(
         let mut joining = Vec::new();
         for &k in group {
             let e = ellipses[k].expect("filtered");
-            let x = examine(kernel, &e, &set);
+            let x = examine(kernel, &e, &set, rec.is_some());
+            if let Some(r) = rec.as_mut() {
+                r.degenerate |= x.degenerate;
+            }
             if x.hidden {
                 out[k] = true;
             } else {
@@ -174,10 +194,10 @@ fn hidden_recording<K: ConicKernel + ?Sized>(
     if let Some(r) = rec {
         for m in &set {
             for arc in &m.arcs {
-                r.push(Boundary {
+                r.pieces.push(Boundary {
                     owner: m.agent,
                     right: None,
-                    angles: arc.span.angles(),
+                    span: arc.span.clone(),
                 });
             }
         }
@@ -186,7 +206,12 @@ fn hidden_recording<K: ConicKernel + ?Sized>(
 }
 
 /// Rules (a) and (b) for region `e` against the visible set `set`.
-fn examine<K: ConicKernel + ?Sized>(kernel: &K, e: &Ellipse, set: &[Member]) -> Examined {
+fn examine<K: ConicKernel + ?Sized>(
+    kernel: &K,
+    e: &Ellipse,
+    set: &[Member],
+    exact: bool,
+) -> Examined {
     let (curve, bbox) = (Curve::Ellipse(*e), e.bbox());
     // Only members with an arc near C_k can bring the union's boundary to it.
     let mut identical = false;
@@ -201,15 +226,31 @@ fn examine<K: ConicKernel + ?Sized>(kernel: &K, e: &Ellipse, set: &[Member]) -> 
             (m, x.points)
         })
         .collect();
-    let params: Vec<&Param> = (near.iter())
-        .flat_map(|(_, pts)| pts.iter().map(|p| &p.on_first))
+    let params: Vec<End> = (near.iter())
+        .flat_map(|(m, pts)| {
+            let by = set[*m].curve;
+            pts.iter().map(move |p| End {
+                p: p.on_first.clone(),
+                by,
+            })
+        })
         .collect();
     // Rule (a): each piece strictly inside some member, any member.
     let mut cover = Cover::new(set, &bbox);
     let mut arcs = Vec::new();
-    for (span, at) in pieces(kernel, &Span::Whole, params) {
+    let (cut, mut degenerate) = pieces(kernel, &Span::Whole, params);
+    for (span, at) in cut {
         let sample = kernel.sample_point(&curve, &at);
         if !cover.covers(kernel, e, &at, &sample) {
+            if exact {
+                // The pieces must be exact: every member is tried, and a sample on a member's
+                // boundary (perhaps in the union's interior) cannot be decided here.
+                match cover.exhaustive(kernel, &sample) {
+                    Some(true) => continue,
+                    Some(false) => {}
+                    None => degenerate = true,
+                }
+            }
             arcs.push(VisibleArc { span, sample });
         }
     }
@@ -222,7 +263,12 @@ fn examine<K: ConicKernel + ?Sized>(kernel: &K, e: &Ellipse, set: &[Member]) -> 
                     && !points.iter().any(|p| arc.span.holds(kernel, &p.on_second))
             })
         });
-    Examined { hidden, arcs, near }
+    Examined {
+        hidden,
+        arcs,
+        near,
+        degenerate,
+    }
 }
 
 /// The members that may strictly contain a point of C_k: those whose boxes meet C_k's, searched
@@ -236,6 +282,24 @@ struct Cover<'a> {
 }
 
 impl<'a> Cover<'a> {
+    /// Whether `sample` is strictly inside some candidate, trying all; `None` if it is in none
+    /// and on the boundary of one.
+    fn exhaustive<K: ConicKernel + ?Sized>(
+        &self,
+        kernel: &K,
+        sample: &SamplePoint,
+    ) -> Option<bool> {
+        let mut on = false;
+        for &m in &self.candidates {
+            match kernel.side_at(sample, &self.set[m].curve) {
+                Side::Inside => return Some(true),
+                Side::On => on = true,
+                Side::Outside => {}
+            }
+        }
+        (!on).then_some(false)
+    }
+
     fn new(set: &'a [Member], bbox: &BBox) -> Self {
         let candidates = (0..set.len())
             .filter(|&m| overlap(&set[m].bbox, bbox))
@@ -290,11 +354,16 @@ fn join<K: ConicKernel + ?Sized>(
     agent: usize,
     e: Ellipse,
     x: Examined,
-    rec: &mut Option<Vec<Boundary>>,
+    rec: &mut Option<Recorder>,
 ) {
     let curve = Curve::Ellipse(e);
     for (m, points) in x.near {
-        let params = points.iter().map(|p| &p.on_second).collect();
+        let params = (points.iter())
+            .map(|p| End {
+                p: p.on_second.clone(),
+                by: curve,
+            })
+            .collect();
         cut(kernel, &mut set[m], &curve, agent, params, rec);
     }
     set.push(Member {
@@ -312,7 +381,7 @@ fn cut_tied<K: ConicKernel + ?Sized>(
     kernel: &K,
     set: &mut [Member],
     group: Range<usize>,
-    rec: &mut Option<Vec<Boundary>>,
+    rec: &mut Option<Recorder>,
 ) {
     for a in group.clone() {
         for b in a + 1..group.end {
@@ -329,9 +398,19 @@ fn cut_tied<K: ConicKernel + ?Sized>(
             }
             let (ca, cb) = (set[a].curve, set[b].curve);
             let (ga, gb) = (set[a].agent, set[b].agent);
-            let on_a = x.points.iter().map(|p| &p.on_first).collect();
+            let on_a = (x.points.iter())
+                .map(|p| End {
+                    p: p.on_first.clone(),
+                    by: cb,
+                })
+                .collect();
             cut(kernel, &mut set[a], &cb, gb, on_a, rec);
-            let on_b = x.points.iter().map(|p| &p.on_second).collect();
+            let on_b = (x.points.iter())
+                .map(|p| End {
+                    p: p.on_second.clone(),
+                    by: ca,
+                })
+                .collect();
             cut(kernel, &mut set[b], &ca, ga, on_b, rec);
         }
     }
@@ -345,78 +424,93 @@ fn cut<K: ConicKernel + ?Sized>(
     member: &mut Member,
     by: &Curve,
     by_agent: usize,
-    params: Vec<&Param>,
-    rec: &mut Option<Vec<Boundary>>,
+    params: Vec<End>,
+    rec: &mut Option<Recorder>,
 ) {
     let mut arcs = Vec::with_capacity(member.arcs.len());
-    let mut done = |span: &Span| {
-        if let Some(r) = rec.as_mut() {
-            r.push(Boundary {
-                owner: member.agent,
-                right: Some(by_agent),
-                angles: span.angles(),
-            });
-        }
-    };
+    let recording = rec.is_some();
+    let (mut finished, mut degenerate) = (Vec::new(), false);
     for arc in std::mem::take(&mut member.arcs) {
-        let inner: Vec<&Param> = (params.iter().copied())
+        // A common point at an arc's end is a vertex of three curves.
+        degenerate |= recording
+            && (params.iter())
+                .any(|p| arc.span.holds(kernel, p) && !arc.span.strictly_holds(kernel, p));
+        let inner: Vec<End> = (params.iter())
             .filter(|p| arc.span.strictly_holds(kernel, p))
+            .cloned()
             .collect();
         if inner.is_empty() {
             if kernel.side_at(&arc.sample, by) != Side::Inside {
                 arcs.push(arc);
-            } else {
-                done(&arc.span);
+            } else if recording {
+                finished.push(arc.span);
             }
             continue;
         }
-        for (span, at) in pieces(kernel, &arc.span, inner) {
+        let (cut, triple) = pieces(kernel, &arc.span, inner);
+        degenerate |= triple;
+        for (span, at) in cut {
             let sample = kernel.sample_point(&member.curve, &at);
             if kernel.side_at(&sample, by) != Side::Inside {
                 arcs.push(VisibleArc { span, sample });
-            } else {
-                done(&span);
+            } else if recording {
+                finished.push(span);
             }
         }
     }
     member.arcs = arcs;
+    if let Some(r) = rec.as_mut() {
+        r.degenerate |= degenerate;
+        let owner = member.agent;
+        (r.pieces).extend(finished.into_iter().map(|span| Boundary {
+            owner,
+            right: Some(by_agent),
+            span,
+        }));
+    }
 }
 
 /// `span` cut at `cuts` (parameters strictly inside it, any order, repeats allowed), each piece
-/// with a sample parameter strictly inside it.
-fn pieces<'a, K: ConicKernel + ?Sized>(
+/// with a sample parameter strictly inside it; and whether two cuts from different curves met at
+/// one point (a vertex of three curves).
+pub(super) fn pieces<K: ConicKernel + ?Sized>(
     kernel: &K,
-    span: &'a Span,
-    mut cuts: Vec<&'a Param>,
-) -> Vec<(Span, Sample)> {
+    span: &Span,
+    mut cuts: Vec<End>,
+) -> (Vec<(Span, Sample)>, bool) {
     cuts.sort_by(|a, b| kernel.compare(a, b));
-    cuts.dedup_by(|a, b| kernel.compare(a, b) == Ordering::Equal);
+    let mut triple = false;
+    cuts.dedup_by(|a, b| {
+        let same = kernel.compare(a, b) == Ordering::Equal;
+        triple |= same && a.by != b.by;
+        same
+    });
     // The ends in order along the curve, and where the piece through φ = π starts.
-    let (ends, wrap): (Vec<&Param>, Option<usize>) = match span {
-        Span::Whole if cuts.is_empty() => return vec![(Span::Whole, Sample::Key(0.0))],
+    let (ends, wrap): (Vec<&End>, Option<usize>) = match span {
+        Span::Whole if cuts.is_empty() => return (vec![(Span::Whole, Sample::Key(0.0))], false),
         Span::Whole => {
             let m = cuts.len();
-            let mut ends = cuts.clone();
-            ends.push(cuts[0]);
+            let mut ends: Vec<&End> = cuts.iter().collect();
+            ends.push(&cuts[0]);
             (ends, Some(m - 1))
         }
         Span::Between(a, b) => {
-            let ends = std::iter::once(a).chain(cuts).chain([b]).collect();
+            let ends = std::iter::once(a).chain(cuts.iter()).chain([b]).collect();
             (ends, None)
         }
         Span::Wrapping(last, first) => {
             // Cuts after `last` come first along the piece, then those before `first`.
             let high = cuts.partition_point(|p| kernel.compare(p, last) != Ordering::Greater);
             let (low, high_cuts) = cuts.split_at(high);
-            let ends: Vec<&Param> = std::iter::once(last)
-                .chain(high_cuts.iter().copied())
-                .chain(low.iter().copied())
+            let ends: Vec<&End> = std::iter::once(last)
+                .chain(high_cuts.iter())
+                .chain(low.iter())
                 .chain([first])
                 .collect();
             (ends, Some(high_cuts.len()))
         }
     };
-    (ends.windows(2).enumerate())
+    let out = (ends.windows(2).enumerate())
         .map(|(i, w)| {
             if Some(i) == wrap {
                 let s = kernel.sample_wrapping(w[1], w[0]);
@@ -426,5 +520,6 @@ fn pieces<'a, K: ConicKernel + ?Sized>(
                 (Span::Between(w[0].clone(), w[1].clone()), s)
             }
         })
-        .collect()
+        .collect();
+    (out, triple)
 }

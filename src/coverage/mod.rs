@@ -18,6 +18,7 @@ pub mod quadrature;
 pub mod quality;
 pub mod region;
 pub mod swarm;
+pub mod visible;
 
 pub use camera::{
     AgentLimits, AgentState, BoundaryVelocity, Camera, CameraMode, Footprint, FootprintModel,
