@@ -96,9 +96,9 @@ struct Member {
     arcs: Vec<VisibleArc>,
 }
 
-/// Prototype (side branch): a finished piece of the partition's boundary, a piece of the
-/// boundary of `owner`'s region with that region's label on its left and the first worse
-/// region to cover it (`None`: none) on its right, by its parameter range.
+/// A finished piece of the visible boundary (proofs/partition.md §7b): a piece of the boundary
+/// of `owner`'s region, outside every strictly better region, strictly inside `right`'s region
+/// (`None`: no region) and inside no region of a quality between the two.
 #[derive(Debug, Clone)]
 pub struct Boundary {
     /// The agent whose region's boundary it is.
@@ -109,9 +109,9 @@ pub struct Boundary {
     pub span: Span,
 }
 
-/// Prototype (side branch): the finished boundary pieces, and whether anything degenerate was
-/// met that the pieces do not describe exactly (a vertex of three curves, a sample on a
-/// member's boundary without a strict cover): then the caller must fall back.
+/// The finished boundary pieces, and whether anything degenerate was met that they do not
+/// describe exactly (a vertex of three curves, identical regions, a sample on a member's
+/// boundary without a strict cover): then the caller must fall back.
 #[derive(Debug, Default)]
 pub struct Recorder {
     /// The finished pieces.
@@ -141,7 +141,9 @@ pub fn hidden<K: ConicKernel + ?Sized>(
     hidden_recording(kernel, ellipses, quality, &mut None)
 }
 
-/// Prototype (side branch): the hidden flags and every finished boundary piece.
+/// The hidden flags and every finished boundary piece: [`hidden`] with the pieces recorded and
+/// every cover search exhaustive (proofs/partition.md §7b). Meant for swarms without ties (a
+/// tie group's pieces are recorded with one partner only).
 pub fn visible_boundary<K: ConicKernel + ?Sized>(
     kernel: &K,
     ellipses: &[Option<Ellipse>],
@@ -238,7 +240,9 @@ fn examine<K: ConicKernel + ?Sized>(
     // Rule (a): each piece strictly inside some member, any member.
     let mut cover = Cover::new(set, &bbox);
     let mut arcs = Vec::new();
-    let (cut, mut degenerate) = pieces(kernel, &Span::Whole, params);
+    let (cut, triple) = pieces(kernel, &Span::Whole, params);
+    // The recorded pieces do not describe merged (identical) curves.
+    let mut degenerate = triple || (exact && identical);
     for (span, at) in cut {
         let sample = kernel.sample_point(&curve, &at);
         if !cover.covers(kernel, e, &at, &sample) {

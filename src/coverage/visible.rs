@@ -1,9 +1,10 @@
-//! Prototype (side branch `dense-visible-arcs`): one control step's H, cell areas, masses and
-//! gradient read off the visible boundary that the stacking pass records
+//! One control step's H, cell areas, masses and gradient read off the visible boundary that the
+//! stacking pass records
 //! ([`super::hidden::visible_boundary`]), without building an arrangement. `None` (fall back to
 //! the partition) on anything it does not describe exactly: empty regions, non-finite or tied
 //! qualities, identical regions, vertices of three curves (Ω's corners included), a sample on a
-//! region's boundary without a strict cover.
+//! region's boundary without a strict cover. proofs/partition.md §7b proves it equal to the
+//! partition's; tests/visible.rs checks it against the full arrangement.
 
 use super::gradient::{AgentGradient, Flux, flux_over, steepest};
 use super::hidden::{End, Span, visible_boundary};
