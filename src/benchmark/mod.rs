@@ -97,11 +97,12 @@ pub fn median_seconds(reps: usize, min_seconds: f64, mut f: impl FnMut()) -> f64
     times[times.len() / 2]
 }
 
-/// One control step: partition (with its arrangement), H and the gradient.
+/// One control step as the simulator takes it (`sim::View`: the visible step on crowded swarms
+/// under the exact law, proofs/partition.md §7b, else the partition), H and the gradient.
 pub fn step(swarm: &Swarm) -> f64 {
-    let p = Partition::new(swarm, &Kernel::new());
-    black_box(gradient(&p, swarm));
-    p.objective()
+    let view = crate::sim::View::of(swarm, &Kernel::new(), crate::coverage::Law::Exact);
+    black_box(view.gradient(swarm, crate::coverage::Law::Exact));
+    view.objective()
 }
 
 /// One certified control step: [`step`], then the enclosures of H, the areas and the gradient

@@ -60,7 +60,7 @@ pub const CROWDED: f64 = 6.0;
 
 impl PartitionMethod {
     /// The method used for `ellipses`: `Auto` resolved to `Visible` or `Full`.
-    fn resolve(self, ellipses: &[Option<Ellipse>]) -> PartitionMethod {
+    pub(crate) fn resolve(self, ellipses: &[Option<Ellipse>]) -> PartitionMethod {
         if self != PartitionMethod::Auto {
             return self;
         }

@@ -28,6 +28,7 @@ pub mod rkc;
 mod stepping;
 
 pub use constraints::{effective_velocity, project_to_region};
+pub(crate) use stepping::View;
 
 use crate::coverage::{AgentState, Law, Swarm};
 use crate::kernel::Counters;

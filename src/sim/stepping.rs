@@ -4,8 +4,59 @@
 
 use super::constraints::{advance_agent, effective_velocity};
 use super::{Acceptance, Mode, Proposal, Run, Settings, Stats, Step, Stop};
-use crate::coverage::{AgentState, Law, Partition, Swarm};
+use crate::coverage::visible::{VisibleStep, visible_step};
+use crate::coverage::{AgentGradient, AgentState, Law, Partition, PartitionMethod, Swarm};
 use crate::kernel::{ConicKernel, Kernel};
+
+/// What a step reads of a configuration: its partition or, for a crowded swarm under the exact
+/// law, its visible step (proofs/partition.md §7b: the same H, areas and gradient, without the
+/// arrangement).
+pub(crate) enum View {
+    /// The partition.
+    Partition(Box<Partition>),
+    /// The visible step.
+    Visible(VisibleStep),
+}
+
+impl View {
+    /// The view of `swarm`: the visible step where `PartitionMethod::Auto` would look for
+    /// hidden regions and the law is the exact one, unless it falls back; else the partition.
+    pub(crate) fn of(swarm: &Swarm, kernel: &Kernel, law: Law) -> View {
+        let crowded = || {
+            PartitionMethod::Auto.resolve(&swarm.guaranteed_ellipses()) == PartitionMethod::Visible
+        };
+        if law == Law::Exact && crowded() {
+            if let Some(v) = visible_step(swarm, kernel) {
+                return View::Visible(v);
+            }
+        }
+        View::Partition(Box::new(Partition::new(swarm, kernel)))
+    }
+
+    /// H (eq. 17).
+    pub(crate) fn objective(&self) -> f64 {
+        match self {
+            View::Partition(p) => p.objective(),
+            View::Visible(v) => v.objective,
+        }
+    }
+
+    /// The area covered inside Ω.
+    fn covered_area(&self) -> f64 {
+        match self {
+            View::Partition(p) => p.covered_area(),
+            View::Visible(v) => 0.0 + v.cell_area.iter().sum::<f64>(),
+        }
+    }
+
+    /// ∇H by `law`.
+    pub(crate) fn gradient(&self, swarm: &Swarm, law: Law) -> Vec<AgentGradient> {
+        match self {
+            View::Partition(p) => law.gradient(p, swarm),
+            View::Visible(v) => v.gradient.clone(),
+        }
+    }
+}
 
 /// Every agent's state after moving with velocity `u` for `alpha`, saturated.
 fn advance(swarm: &Swarm, u: &[[f64; 6]], alpha: f64) -> Swarm {
@@ -18,10 +69,10 @@ fn advance(swarm: &Swarm, u: &[[f64; 6]], alpha: f64) -> Swarm {
 
 /// The control input u = K·∇H of every agent (∇H as `law` computes it), zero for inputs its
 /// camera mode lacks.
-fn control(swarm: &Swarm, p: &Partition, gains: &[f64; 5], law: Law) -> Vec<[f64; 6]> {
+fn control(swarm: &Swarm, p: &View, gains: &[f64; 5], law: Law) -> Vec<[f64; 6]> {
     let active = swarm.camera.active();
     let k = [gains[0], gains[0], gains[1], gains[2], gains[3], gains[4]];
-    law.gradient(p, swarm)
+    p.gradient(swarm, law)
         .iter()
         .map(|g| std::array::from_fn(|c| if active[c] { k[c] * g.value[c] } else { 0.0 }))
         .collect()
@@ -36,8 +87,9 @@ pub(crate) fn step(
 ) -> Run {
     let kernel = Kernel::new();
     let mut current = swarm.clone();
-    let mut part = Partition::new(&current, &kernel);
-    let record = |s: &Swarm, p: &Partition, time: f64, step_length: f64| Step {
+    let law = settings.law;
+    let mut part = View::of(&current, &kernel, law);
+    let record = |s: &Swarm, p: &View, time: f64, step_length: f64| Step {
         time,
         states: s.agents.iter().map(|a| a.state).collect(),
         objective: p.objective(),
@@ -71,7 +123,7 @@ pub(crate) fn step(
         let mut tries = 0;
         let next = loop {
             let cand = advance(&current, &u, alpha);
-            let p = Partition::new(&cand, &kernel);
+            let p = View::of(&cand, &kernel, law);
             stats.partitions += 1;
             let proposal = Proposal {
                 before: &current,
