@@ -8,7 +8,7 @@ pub mod density;
 pub mod frame;
 pub mod gradient;
 pub mod gradient_paper;
-mod hidden;
+pub mod hidden;
 pub mod integrals;
 mod invariants;
 pub mod local;
@@ -18,6 +18,7 @@ pub mod quadrature;
 pub mod quality;
 pub mod region;
 pub mod swarm;
+pub mod visible;
 
 pub use camera::{
     AgentLimits, AgentState, BoundaryVelocity, Camera, CameraMode, Footprint, FootprintModel,
