@@ -20,7 +20,8 @@
 //! | [`arrangement`] | every guaranteed ellipse and edge of Ω split into sub-arcs, exactly ordered, with their containment and placement, in six named phases (curves, incidences, order, vertices, split, placement; one file each); the order around each vertex, and its invariants ([`arrangement::check`], with `Partition::check`) | — |
 //! | [`coverage::frame`] | the local frame the model is evaluated in (origin: Ω's first vertex), densities and drawings in user coordinates | — |
 //! | [`coverage::partition`] | cells W_i, common regions W_c^l, neutral region O, areas by Green's theorem about each region's own point, H | eqs. (14)–(18) |
-//! | `coverage::hidden` (inside [`coverage::partition`]) | the regions hidden by strictly better ones, left out of the partition's arrangement on crowded swarms (`PartitionMethod::{Visible, Auto}`; proofs/partition.md §7a) | eqs. (14)–(16) |
+//! | [`coverage::hidden`] (used by [`coverage::partition`]) | the regions hidden by strictly better ones, left out of the partition's arrangement on crowded swarms (`PartitionMethod::{Visible, Auto}`; proofs/partition.md §7a) | eqs. (14)–(16) |
+//! | [`coverage::visible`] | the control step (H, cell areas and masses, gradient) read off the visible boundary that [`coverage::hidden`]'s stacking pass records, without an arrangement; `simulate`'s step on crowded swarms (proofs/partition.md §7b) | eqs. (17)–(22) |
 //! | [`coverage::loops`] | the regions' boundary loops, their orientation from exact predicates, the pieces of each cell | — |
 //! | [`coverage::integrals`] | closed-form arc integrals; density integrals along arcs and edges of Ω | — |
 //! | [`coverage::quadrature`] | Gauss–Kronrod quadrature that resolves every Gaussian bump, tolerance relative to the density's scale (proofs/quadrature.md) | — |

@@ -248,6 +248,27 @@ impl References {
     }
 }
 
+/// A swarm's frame, its region and guaranteed ellipses in it, and the qualities: what both the
+/// partition and the visible step ([`super::visible`]) start from.
+pub(crate) struct StepInput<'a> {
+    pub frame: Frame,
+    pub region: std::borrow::Cow<'a, Region>,
+    pub ellipses: Vec<Option<Ellipse>>,
+    pub quality: Vec<f64>,
+}
+
+impl StepInput<'_> {
+    pub(crate) fn of(swarm: &Swarm) -> StepInput<'_> {
+        let (frame, region) = swarm.frame();
+        StepInput {
+            frame,
+            region,
+            ellipses: swarm.guaranteed_ellipses_in(&frame),
+            quality: (0..swarm.agents.len()).map(|i| swarm.quality(i)).collect(),
+        }
+    }
+}
+
 /// What a partition is built from, in one frame: `region` and `ellipses` in its local
 /// coordinates, `quality` one per agent, `density` the user's (evaluated at user points).
 struct Input<'a> {
@@ -437,12 +458,21 @@ impl Partition {
         kernel: &K,
         method: PartitionMethod,
     ) -> Partition {
-        let (frame, region) = swarm.frame();
+        Partition::of_parts(swarm, StepInput::of(swarm), kernel, method)
+    }
+
+    /// [`Partition::with_method`] from `swarm`'s frame, ellipses and qualities computed once.
+    pub(crate) fn of_parts<K: ConicKernel + ?Sized>(
+        swarm: &Swarm,
+        parts: StepInput,
+        kernel: &K,
+        method: PartitionMethod,
+    ) -> Partition {
         let input = Input {
-            frame,
-            region: &region,
-            ellipses: &swarm.guaranteed_ellipses_in(&frame),
-            quality: (0..swarm.agents.len()).map(|i| swarm.quality(i)).collect(),
+            frame: parts.frame,
+            region: &parts.region,
+            ellipses: &parts.ellipses,
+            quality: parts.quality,
             density: &*swarm.density,
         };
         Partition::assemble(input, kernel, method)

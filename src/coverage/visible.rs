@@ -9,6 +9,7 @@
 use super::gradient::{AgentGradient, Flux, flux_over, steepest};
 use super::hidden::{End, Span, visible_boundary};
 use super::integrals::{ArcGreen, ArcSpan, ellipse_arc_density, segment_area, segment_density};
+use super::partition::StepInput;
 use super::swarm::Swarm;
 use crate::arrangement::candidates::overlap;
 use crate::kernel::{ConicKernel, Curve, Ellipse, IntersectionPoint, Param, SamplePoint, Side};
@@ -34,10 +35,18 @@ pub struct VisibleStep {
 
 /// The step of `swarm` from its visible boundary; `None` where it must fall back.
 pub fn visible_step<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Option<VisibleStep> {
-    let (frame, region) = swarm.frame();
-    let ellipses = swarm.guaranteed_ellipses_in(&frame);
+    visible_step_of(swarm, &StepInput::of(swarm), kernel)
+}
+
+/// [`visible_step`] from `swarm`'s frame, ellipses and qualities computed once.
+pub(crate) fn visible_step_of<K: ConicKernel + ?Sized>(
+    swarm: &Swarm,
+    parts: &StepInput,
+    kernel: &K,
+) -> Option<VisibleStep> {
+    let (frame, region, ellipses) = (parts.frame, &parts.region, &parts.ellipses);
+    let quality = &parts.quality;
     let n = ellipses.len();
-    let quality: Vec<f64> = (0..n).map(|i| swarm.quality(i)).collect();
     if ellipses.iter().any(|e| e.is_none()) || quality.iter().any(|q| !q.is_finite()) {
         return None;
     }
@@ -46,7 +55,7 @@ pub fn visible_step<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Optio
     if sorted.windows(2).any(|w| w[0] == w[1]) {
         return None;
     }
-    let (hidden, rec) = visible_boundary(kernel, &ellipses, &quality);
+    let (hidden, rec) = visible_boundary(kernel, ellipses, quality);
     if rec.degenerate {
         return None;
     }
@@ -205,7 +214,7 @@ pub fn visible_step<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Optio
             }
         })
         .collect();
-    let objective = 0.0 + mass.iter().zip(&quality).map(|(m, f)| m * f).sum::<f64>();
+    let objective = 0.0 + mass.iter().zip(quality).map(|(m, f)| m * f).sum::<f64>();
     Some(VisibleStep {
         objective,
         neutral_area: region.area() - area.iter().sum::<f64>(),

@@ -4,7 +4,8 @@
 
 use super::constraints::{advance_agent, effective_velocity};
 use super::{Acceptance, Mode, Proposal, Run, Settings, Stats, Step, Stop};
-use crate::coverage::visible::{VisibleStep, visible_step};
+use crate::coverage::partition::StepInput;
+use crate::coverage::visible::{VisibleStep, visible_step_of};
 use crate::coverage::{AgentGradient, AgentState, Law, Partition, PartitionMethod, Swarm};
 use crate::kernel::{ConicKernel, Kernel};
 
@@ -22,15 +23,14 @@ impl View {
     /// The view of `swarm`: the visible step where `PartitionMethod::Auto` would look for
     /// hidden regions and the law is the exact one, unless it falls back; else the partition.
     pub(crate) fn of(swarm: &Swarm, kernel: &Kernel, law: Law) -> View {
-        let crowded = || {
-            PartitionMethod::Auto.resolve(&swarm.guaranteed_ellipses()) == PartitionMethod::Visible
-        };
-        if law == Law::Exact && crowded() {
-            if let Some(v) = visible_step(swarm, kernel) {
+        let parts = StepInput::of(swarm);
+        let method = PartitionMethod::Auto.resolve(&parts.ellipses);
+        if law == Law::Exact && method == PartitionMethod::Visible {
+            if let Some(v) = visible_step_of(swarm, &parts, kernel) {
                 return View::Visible(v);
             }
         }
-        View::Partition(Box::new(Partition::new(swarm, kernel)))
+        View::Partition(Box::new(Partition::of_parts(swarm, parts, kernel, method)))
     }
 
     /// H (eq. 17).
