@@ -533,7 +533,27 @@ mod runs {
                 assert!(f(6) >= f(5), "{r:?}");
             }
             assert_eq!(s["ascent_certificates"]["not_certified"], 0);
+            acceptance_adds_up(&s);
         }
+    }
+
+    /// `summary`'s `certified_acceptance` (monotone mode) accounts for every proposed step
+    /// length: accepted or refused for one reason; enclosed unless the computed H refused it.
+    fn acceptance_adds_up(summary: &Value) -> [u64; 3] {
+        let a = &summary["certified_acceptance"];
+        let n = |k: &str| a[k].as_u64().unwrap_or_else(|| panic!("{k} in {summary}"));
+        let refused = [
+            n("refused_computed_decrease"),
+            n("refused_proven_decrease"),
+            n("refused_undecided"),
+        ];
+        let steps = summary["steps"].as_u64().unwrap();
+        let rejected = summary["rejected_steps"].as_u64().unwrap();
+        assert_eq!(refused.iter().sum::<u64>(), rejected, "{summary}");
+        assert_eq!(n("proposals"), steps + rejected, "{summary}");
+        assert_eq!(n("enclosed"), n("proposals") - refused[0], "{summary}");
+        assert!(n("refined_512") <= n("refined_128") && n("refined_128") <= n("enclosed"));
+        refused
     }
 
     /// The full monotone runs of both case studies, as `reproduce` does them:
@@ -553,6 +573,19 @@ mod runs {
             assert_eq!(c["proven_decrease"], 0, "{r}");
             assert_eq!(c["not_certified"], 0, "{r}");
             assert_eq!(r["stop"], "converged", "{r}");
+            let name = format!(
+                "{}-{}",
+                r["case"].as_str().unwrap(),
+                r["camera"].as_str().unwrap()
+            );
+            let own = std::fs::read_to_string(out.join(&name).join("summary.json")).unwrap();
+            let [computed, proven, undecided] =
+                acceptance_adds_up(&serde_json::from_str(&own).unwrap());
+            eprintln!(
+                "{}: {} steps, {} undecided; refused: {computed} computed decrease, {proven} \
+                 proven decrease, {undecided} undecided; {} s",
+                name, r["steps"], c["undecided"], r["seconds"]
+            );
         }
     }
 
@@ -566,6 +599,7 @@ mod runs {
         );
         let [_, _, undecided, decrease, _] = classes(&s, &rows);
         assert!(decrease > 0, "{s}");
+        assert!(s.get("certified_acceptance").is_none(), "{s}");
         // Every decrease the f64 values show is proven or undecided, never an ascent.
         assert!(
             decrease + undecided >= s["h_decreases"].as_u64().unwrap() as usize,

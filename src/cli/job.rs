@@ -8,7 +8,7 @@ use crate::kernel::{Counters, Kernel};
 use crate::plot::Style;
 use crate::plot::chart::{Series, line_chart};
 use crate::scenario::Scenario;
-use crate::sim::certified::{AscentCounts, ClassCounts, simulate_certified};
+use crate::sim::certified::{AcceptanceCounts, AscentCounts, ClassCounts, simulate_certified};
 use crate::sim::{Mode, Settings, Stats, Step, Stop, simulate};
 use clap::{Args, ValueEnum};
 use indicatif::{ProgressBar, ProgressStyle};
@@ -216,7 +216,8 @@ pub struct RunRow {
     pub overlapping_final: bool,
     /// Whether the final guaranteed regions all lie in Ω.
     pub inside_region_final: bool,
-    /// Why the run stopped: `final_time`, `converged`, `no_ascent` or `step_limit`.
+    /// Why the run stopped: `final_time`, `converged`, `no_ascent`, `step_limit` or
+    /// (certified monotone mode) `certified_resolution`.
     pub stop: &'static str,
     /// The simulated time it stopped at (s).
     pub end_time: f64,
@@ -237,6 +238,9 @@ pub struct Certification {
     pub step_classes: ClassCounts,
     /// How many accepted steps' directions are proven to ascend (u · ∇H > 0).
     pub ascent_certificates: AscentCounts,
+    /// Monotone mode: how the certified acceptance decided the proposed step lengths.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub certified_acceptance: Option<AcceptanceCounts>,
 }
 
 /// The `summary.json` of one run.
@@ -286,13 +290,15 @@ pub struct Outcome {
     pub objective: Vec<[f64; 2]>,
 }
 
-/// The spelling of `stop` in summaries: `final_time`, `converged`, `no_ascent` or `step_limit`.
+/// The spelling of `stop` in summaries: `final_time`, `converged`, `no_ascent`, `step_limit` or
+/// (certified monotone mode) `certified_resolution`.
 pub(super) fn stop_name(stop: Stop) -> &'static str {
     match stop {
         Stop::FinalTime => "final_time",
         Stop::Converged => "converged",
         Stop::NoAscent => "no_ascent",
         Stop::StepLimit => "step_limit",
+        Stop::CertifiedResolution => "certified_resolution",
     }
 }
 
@@ -347,6 +353,7 @@ pub fn execute(job: &Job, bar: &ProgressBar) -> Result<Outcome, Failure> {
             certify: true,
             step_classes: c.classes(),
             ascent_certificates: c.ascents(),
+            certified_acceptance: c.acceptance,
         };
         let csv = crate::io::run::certificates_csv(&c.run.accepted, &c.certificates);
         (c.run, Some((row, csv)))
@@ -559,6 +566,20 @@ pub fn certification_lines(runs: &[RunRow]) -> String {
             a.undecided,
             a.not_certified
         );
+        if let Some(m) = c.certified_acceptance {
+            let _ = writeln!(
+                out,
+                "  refused step lengths: {} computed decrease, {} proven decrease, {} undecided \
+                 (of {} proposed, {} enclosed, {} refined at 128 bits, {} at 512)",
+                m.refused_computed_decrease,
+                m.refused_proven_decrease,
+                m.refused_undecided,
+                m.proposals,
+                m.enclosed,
+                m.refined_128,
+                m.refined_512
+            );
+        }
     }
     out
 }

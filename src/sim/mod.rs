@@ -162,6 +162,10 @@ pub enum Stop {
     NoAscent,
     /// Reached `max_steps`.
     StepLimit,
+    /// Certified monotone mode: no step length was proven not to decrease H, and the shortest
+    /// one tried was undecided — its change of H is below what H's enclosures resolve, so the
+    /// run stops at the certification's resolution rather than at a proven lack of ascent.
+    CertifiedResolution,
 }
 
 /// Counts of the events a flow run met, each located within its step.
@@ -259,6 +263,12 @@ pub struct Proposal<'a> {
 pub trait Acceptance {
     /// Whether the step may be taken.
     fn accept(&mut self, p: &Proposal) -> bool;
+
+    /// Why the run stops when monotone mode's halvings of a step ran out with every length
+    /// refused: [`Stop::NoAscent`] unless the test knows better.
+    fn exhausted(&mut self) -> Stop {
+        Stop::NoAscent
+    }
 }
 
 impl<F: FnMut(&Proposal) -> bool> Acceptance for F {

@@ -91,7 +91,7 @@ pub(crate) fn step(
             alpha *= 0.5;
         };
         let Some((next, next_part)) = next else {
-            break Stop::NoAscent;
+            break accept.exhausted();
         };
         t += alpha;
         current = next;
