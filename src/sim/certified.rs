@@ -6,9 +6,7 @@
 //! rule, which refuses a step without enclosing it) and it is a *proven* non-decrease: a step
 //! still undecided after the refinement ladder is refused like a decrease and halved, and when
 //! the halvings run out on an undecided step the run stops with
-//! [`Stop::CertifiedResolution`]. A proposal's gradient is enclosed only once it is accepted
-//! (an accepted state's ascent certificate needs it); the start's refinements are kept across
-//! its halvings. Fixed and flow modes accept by their own rules (fixed: every step; flow: H
+//! [`Stop::CertifiedResolution`]. The start's refinements are kept across its halvings. Fixed and flow modes accept by their own rules (fixed: every step; flow: H
 //! non-decreasing as computed, the flow integrator's safeguard), and each accepted step is then
 //! classified the same way, so a proven decrease there is reported, never hidden. Where H is
 //! not certified (a density that is not constant) the steps are [`StepClass::NotCertified`]
@@ -19,11 +17,10 @@ use crate::certify::compare::{
     Ascent, REFINE_BITS, Refined, StepClass, StepComparison, certify_displacement,
     classify_enclosed,
 };
-use crate::certify::{Ball, Enclosures, GradientBounds, enclose, enclose_with, qualities};
+use crate::certify::{Enclosures, enclose};
 use crate::coverage::{AgentState, Partition, Swarm};
 use crate::kernel::Kernel;
 use serde::Serialize;
-use std::cell::OnceCell;
 
 /// One accepted step's certificates.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -115,54 +112,36 @@ impl CertifiedRun {
     }
 }
 
-/// A state of the run with its partition, the binary64 enclosures of H and the areas, and the
-/// gradient's enclosure, made when first needed: only a state that starts a step (an accepted
-/// one) needs it, for its step's ascent certificate.
+/// A state of the run with its partition and binary64 enclosures (H, the areas and the
+/// gradient: a proposal that gets this far is almost always accepted, and then starts the next
+/// step, whose ascent certificate needs its gradient).
 struct Enclosed {
     states: Vec<AgentState>,
     swarm: Swarm,
     partition: Partition,
     enclosures: Enclosures,
-    gradient: OnceCell<Vec<Option<GradientBounds>>>,
     refined: Refined,
 }
 
 impl Enclosed {
-    /// `swarm` enclosed, with the gradient now (a state known to start a step) or when first
-    /// needed (a proposal, which may be refused).
-    fn new(swarm: &Swarm, with_gradient: bool) -> Self {
+    fn new(swarm: &Swarm) -> Self {
         let partition = Partition::new(swarm, &Kernel::new());
-        let (enclosures, gradient) = if with_gradient {
-            let mut e = enclose(&partition, swarm);
-            let g = std::mem::take(&mut e.gradient);
-            (e, OnceCell::from(g))
-        } else {
-            let q = qualities::<Ball>(swarm);
-            let e = enclose_with(&partition, &q, swarm.density.constant(), None);
-            (e, OnceCell::new())
-        };
+        let enclosures = enclose(&partition, swarm);
         Enclosed {
             states: swarm.agents.iter().map(|a| a.state).collect(),
             swarm: swarm.clone(),
             partition,
             enclosures,
-            gradient,
             refined: Refined::default(),
         }
     }
 
-    fn at(base: &Swarm, states: &[AgentState], with_gradient: bool) -> Self {
+    fn at(base: &Swarm, states: &[AgentState]) -> Self {
         let mut s = base.clone();
         for (a, st) in s.agents.iter_mut().zip(states) {
             a.state = *st;
         }
-        Enclosed::new(&s, with_gradient)
-    }
-
-    /// The gradient's enclosure ([`enclose`]).
-    fn gradient(&self) -> &[Option<GradientBounds>] {
-        self.gradient
-            .get_or_init(|| enclose(&self.partition, &self.swarm).gradient)
+        Enclosed::new(&s)
     }
 
     /// H at `next` against H at `self`, refined while undecided.
@@ -185,7 +164,7 @@ impl Enclosed {
         let ascent = certify_displacement(
             &arrays(&self.states),
             &arrays(&next.states),
-            self.gradient(),
+            &self.enclosures.gradient,
         );
         StepCertificate { comparison, ascent }
     }
@@ -241,9 +220,9 @@ impl Acceptance for ProvenNonDecreasing {
         let same = |e: &Enclosed, s: &Swarm| e.swarm.agents == s.agents;
         let start = match self.start.take() {
             Some(e) if same(&e, p.before) => e,
-            _ => Enclosed::new(p.before, true),
+            _ => Enclosed::new(p.before),
         };
-        let end = Enclosed::new(p.after, false);
+        let end = Enclosed::new(p.after);
         let comparison = start.compare(&end);
         n.enclosed += 1;
         n.refined_128 += usize::from(comparison.bits >= REFINE_BITS[0]);
@@ -322,10 +301,9 @@ pub fn simulate_certified(
         }
         let start = match prev.take() {
             Some(e) if e.states == w[0].states => e,
-            _ => Enclosed::at(swarm, &w[0].states, true),
+            _ => Enclosed::at(swarm, &w[0].states),
         };
-        // Every state but the last starts the next step.
-        let end = Enclosed::at(swarm, &w[1].states, true);
+        let end = Enclosed::at(swarm, &w[1].states);
         let comparison = start.compare(&end);
         certificates.push(start.certificate(&end, comparison));
         prev = Some(end);
