@@ -124,32 +124,37 @@ fn edge_ends_with<A: Arith, P: Clone>(
             })
             .collect();
         let last = *curve.edges.last().expect("edges");
-        let tail = match curve.curve {
-            // An ellipse's last sub-arc wraps round to its first position.
-            Curve::Ellipse(_) => starts[0].clone(),
-            Curve::Segment(_) => {
-                let [_, to] = arr.end_params(last);
-                at(to.expect("a piece of Ω has ends"), arr.edges[last].end)
-            }
-        };
-        for (k, &e) in curve.edges.iter().enumerate() {
-            let end = starts.get(k + 1).unwrap_or(&tail);
-            out[e] = Some(match &curve.curve {
-                Curve::Ellipse(_) => {
-                    let (phi1, u1) = arc_end(&starts[k]);
-                    let (mut phi2, u2) = arc_end(end);
+        // Each position's end point is enclosed once: the end of sub-arc k is the start of
+        // sub-arc k + 1; an ellipse's last sub-arc wraps round to its first position.
+        match &curve.curve {
+            Curve::Ellipse(_) => {
+                let ends: Vec<(A, [A; 2])> = starts.iter().map(&arc_end).collect();
+                for (k, &e) in curve.edges.iter().enumerate() {
+                    let (phi1, u1) = ends[k].clone();
+                    let (mut phi2, u2) = ends.get(k + 1).unwrap_or(&ends[0]).clone();
                     if e == last {
                         phi2 = phi2.add(&two_pi);
                     }
-                    EdgeEnds::Arc {
+                    out[e] = Some(EdgeEnds::Arc {
                         phi: [phi1, phi2],
                         u: [u1, u2],
-                    }
+                    });
                 }
-                Curve::Segment(s) => EdgeEnds::Piece {
-                    points: [piece_end(&starts[k], s), piece_end(end, s)],
-                },
-            });
+            }
+            Curve::Segment(s) => {
+                let [_, to] = arr.end_params(last);
+                let tail = at(to.expect("a piece of Ω has ends"), arr.edges[last].end);
+                let ends: Vec<[A; 2]> = starts
+                    .iter()
+                    .chain([&tail])
+                    .map(|q| piece_end(q, s))
+                    .collect();
+                for (k, &e) in curve.edges.iter().enumerate() {
+                    out[e] = Some(EdgeEnds::Piece {
+                        points: [ends[k].clone(), ends[k + 1].clone()],
+                    });
+                }
+            }
         }
     }
     out.into_iter()
