@@ -119,48 +119,33 @@ fn atan_table<A: Arith>(x: &A) -> A {
     base.add(&atan_series(&t))
 }
 
-/// Enclosures of 1/j! for j < m: at binary64 precision from a table of [`Iv`] enclosures
-/// computed once (each from the previous by one division), otherwise by divisions in `A`.
-fn inverse_factorials<A: Arith>(m: usize) -> Vec<A> {
+/// 1/j! for j < 64 as binary64 bounds, from [`Iv`] enclosures computed once (each from the
+/// previous by one division).
+fn inverse_factorial_table() -> &'static [(f64, f64)] {
     static TABLE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
-    if A::precision() >= 1e-17 && m <= 64 {
-        let table = TABLE.get_or_init(|| {
-            let mut t = Iv::exact(1.0);
-            (0..64)
-                .map(|j| {
-                    if j > 0 {
-                        t = t.div(&Iv::exact(j as f64));
-                    }
-                    (t.lo(), t.hi())
-                })
-                .collect()
-        });
-        return table[..m]
-            .iter()
-            .map(|&(lo, hi)| A::between(lo, hi))
-            .collect();
-    }
-    let mut inv_fact = vec![A::exact(1.0)];
-    for j in 1..m {
-        let next = inv_fact[j - 1].div(&A::exact(j as f64));
-        inv_fact.push(next);
-    }
-    inv_fact
+    TABLE.get_or_init(|| {
+        let mut t = Iv::exact(1.0);
+        (0..64)
+            .map(|j| {
+                if j > 0 {
+                    t = t.div(&Iv::exact(j as f64));
+                }
+                (t.lo(), t.hi())
+            })
+            .collect()
+    })
 }
 
-/// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the
-/// nearest keeps |r| ≤ π/4 + width), Taylor series of r with the Lagrange remainder
-/// |r|^m/m! (every derivative of sin and cos is bounded by 1), then the quadrant.
-pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
-    let half_pi = A::pi().scale(0.5);
-    let mid = 0.5 * (x.lo() + x.hi());
-    let k = (mid / std::f64::consts::FRAC_PI_2).round();
-    if !k.is_finite() || k.abs() > 1e15 {
+/// sin r and cos r by their Taylor polynomials of degree m − 1, m chosen so that the Lagrange
+/// remainder ρ^m/m! (ρ ≥ |r|; every derivative of sin and cos is bounded by 1) is below the
+/// arithmetic's precision, that bound added. At binary64 precision the coefficients 1/j!
+/// come from [`inverse_factorial_table`], otherwise from divisions in `A`.
+fn taylor_sin_cos<A: Arith>(r: &A) -> (A, A) {
+    let rho = r.mag();
+    if !rho.is_finite() {
         let unit = A::between(-1.0, 1.0);
         return (unit.clone(), unit);
     }
-    let r = x.sub(&half_pi.scale(k));
-    let rho = r.mag();
     let target = A::precision() / 16.0;
     // Terms r^j/j! for j = 0 … m − 1; remainder ρ^m/m!.
     let mut m = 2usize;
@@ -172,7 +157,21 @@ pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
     // ρ^m/m! as ∏ ρ/j, each product and quotient of non-negative numbers rounded up.
     let rem = (1..=m).fold(1.0f64, |t, j| ((t * rho).next_up() / j as f64).next_up());
     let r2 = r.square();
-    let inv_fact = inverse_factorials::<A>(m);
+    let divided: Option<Vec<A>> = (A::precision() < 1e-17 || m > 64).then(|| {
+        let mut inv_fact = vec![A::exact(1.0)];
+        for j in 1..m {
+            let next = inv_fact[j - 1].div(&A::exact(j as f64));
+            inv_fact.push(next);
+        }
+        inv_fact
+    });
+    let inverse_factorial = |j: usize| match &divided {
+        Some(v) => v[j].clone(),
+        None => {
+            let (lo, hi) = inverse_factorial_table()[j];
+            A::between(lo, hi)
+        }
+    };
     // cos r = Σ (−1)^i r^{2i}/(2i)!, sin r = r Σ (−1)^i r^{2i}/(2i+1)!: Horner in r² from the
     // highest even (odd) power below m.
     let horner = |first: usize| {
@@ -182,8 +181,8 @@ pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
             j += 2;
         }
         loop {
-            let c = &inv_fact[j];
-            let c = if (j / 2) % 2 == 1 { c.neg() } else { c.clone() };
+            let c = inverse_factorial(j);
+            let c = if (j / 2) % 2 == 1 { c.neg() } else { c };
             acc = c.add(&r2.mul(&acc));
             if j < 2 {
                 break;
@@ -192,8 +191,61 @@ pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
         }
         acc
     };
-    let cos_r = horner(0).widen(rem);
-    let sin_r = r.mul(&horner(1)).widen(rem);
+    (r.mul(&horner(1)).widen(rem), horner(0).widen(rem))
+}
+
+/// The table points c_j = j/32 of [`reduced_sin_cos`], |j| ≤ `TABLE_HALF`: they cover
+/// |r| ≤ π/4 + 1/32.
+const TABLE_STEP: f64 = 32.0;
+const TABLE_HALF: usize = 26;
+
+/// [sin c_j] and [cos c_j] for c_j = j/32, j = −26 … 26, as binary64 bounds from 128-bit
+/// enclosures ([`taylor_sin_cos`] in [`Big`]`<128>`).
+fn sin_cos_table() -> &'static [[(f64, f64); 2]] {
+    static TABLE: std::sync::OnceLock<Vec<[(f64, f64); 2]>> = std::sync::OnceLock::new();
+    TABLE.get_or_init(|| {
+        (0..=2 * TABLE_HALF)
+            .map(|k| {
+                let c = (k as f64 - TABLE_HALF as f64) / TABLE_STEP;
+                let (s, co) = taylor_sin_cos(&Big::<128>::exact(c));
+                [(s.lo(), s.hi()), (co.lo(), co.hi())]
+            })
+            .collect()
+    })
+}
+
+/// sin r and cos r at binary64 precision: r = c + t with c = j/32 the nearest table point
+/// (any c is sound; the nearest keeps |t| ≤ 1/64 + width, so the series is short), then
+/// sin r = sin c·cos t + cos c·sin t and cos r = cos c·cos t − sin c·sin t.
+fn reduced_sin_cos<A: Arith>(r: &A) -> (A, A) {
+    let mid = 0.5 * (r.lo() + r.hi());
+    let j = (mid * TABLE_STEP).round();
+    if !j.is_finite() || j == 0.0 || j.abs() > TABLE_HALF as f64 {
+        return taylor_sin_cos(r);
+    }
+    let [(s_lo, s_hi), (c_lo, c_hi)] = sin_cos_table()[(j as i64 + TABLE_HALF as i64) as usize];
+    let (sc, cc) = (A::between(s_lo, s_hi), A::between(c_lo, c_hi));
+    let (st, ct) = taylor_sin_cos(&r.sub(&A::exact(j / TABLE_STEP)));
+    (sc.mul(&ct).add(&cc.mul(&st)), cc.mul(&ct).sub(&sc.mul(&st)))
+}
+
+/// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the
+/// nearest keeps |r| ≤ π/4 + width), sin r and cos r by [`reduced_sin_cos`] at binary64
+/// precision and by [`taylor_sin_cos`] otherwise, then the quadrant.
+pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
+    let half_pi = A::pi().scale(0.5);
+    let mid = 0.5 * (x.lo() + x.hi());
+    let k = (mid / std::f64::consts::FRAC_PI_2).round();
+    if !k.is_finite() || k.abs() > 1e15 {
+        let unit = A::between(-1.0, 1.0);
+        return (unit.clone(), unit);
+    }
+    let r = x.sub(&half_pi.scale(k));
+    let (sin_r, cos_r) = if A::precision() >= 1e-17 {
+        reduced_sin_cos(&r)
+    } else {
+        taylor_sin_cos(&r)
+    };
     let q = (k as i64).rem_euclid(4);
     let (s, c) = match q {
         0 => (sin_r, cos_r),

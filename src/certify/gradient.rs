@@ -31,8 +31,13 @@ struct Velocity<A> {
 fn velocity<A: Arith>(s: &AgentState, r: f64) -> Velocity<A> {
     let (h, d) = (A::exact(s.h), A::exact(s.delta));
     let one = A::exact(1.0);
-    let tp = tan(&h.add(&d));
-    let tm = tan(&h.sub(&d));
+    // tan(h ± δ) = (tan h ± tan δ)/(1 ∓ tan h·tan δ), exact wherever cos h, cos δ and
+    // cos(h ± δ) are not 0 (elsewhere a denominator's enclosure holds 0: the whole line).
+    let tan_d = tan(&d);
+    let tan_h = tan(&h);
+    let p = tan_h.mul(&tan_d);
+    let tp = tan_h.add(&tan_d).div(&one.sub(&p));
+    let tm = tan_h.sub(&tan_d).div(&one.add(&p));
     let (sp, sm) = (one.add(&tp.square()), one.add(&tm.square()));
     let half_diff = tp.sub(&tm).scale(0.5);
     let half_sum = tp.add(&tm).scale(0.5);
@@ -42,7 +47,6 @@ fn velocity<A: Arith>(s: &AgentState, r: f64) -> Velocity<A> {
     let w = [cos.clone(), sin.clone()];
     let wp = [sin.neg(), cos];
     let z = A::exact(s.z);
-    let tan_d = tan(&d);
     let root = one.add(&half_sum.square()).sqrt();
     let a = z.mul(&half_diff);
     let b = z.mul(&tan_d).mul(&root);
@@ -166,6 +170,10 @@ pub fn gradients<A: Arith>(
                 [0, 1]
                     .map(|r| [0, 1].map(|j| a[0][r].mul(&jmr[0][j]).add(&a[1][r].mul(&jmr[1][j]))))
             });
+            // The flux is linear in the arc integrals I = (∫cos, ∫sin, ∫cos², ∫cos·sin, ∫sin²):
+            // Σ_e g_e·(F_k·I_e) = F_k·(Σ_e g_e·I_e), so the gain-weighted integrals are summed
+            // over the sub-arcs first and met with each derivative's coefficients once.
+            let mut sum: [A; 5] = std::array::from_fn(|_| zero.clone());
             for &ed in &arr.curves[c].edges {
                 if arr.edges[ed].placement != Placement::Inside {
                     continue;
@@ -183,26 +191,35 @@ pub fn gradients<A: Arith>(
                     unreachable!("an ellipse's sub-arc")
                 };
                 let ([c1, s1], [c2, s2]) = (&u[0], &u[1]);
-                let int_c = s2.sub(s1);
-                let int_s = c1.sub(c2);
                 let d = phi[1].sub(&phi[0]);
                 let d2 = s2.mul(c2).sub(&s1.mul(c1)).scale(2.0);
-                let int_cc = d.scale(0.5).add(&d2.scale(0.25));
-                let int_ss = d.scale(0.5).sub(&d2.scale(0.25));
-                let int_cs = s2.square().sub(&s1.square()).scale(0.5);
-                let g = gain.mul(&rho);
-                for k in 0..6 {
-                    let (w, kk) = (&fw[k], &fk[k]);
-                    let flux = w[0]
-                        .mul(&int_c)
-                        .add(&w[1].mul(&int_s))
-                        .add(&kk[0][0].mul(&int_cc))
-                        .add(&kk[0][1].add(&kk[1][0]).mul(&int_cs))
-                        .add(&kk[1][1].mul(&int_ss));
-                    let v = g.mul(&flux);
-                    right[k] = right[k].add(&v);
-                    left[k] = left[k].add(&v);
+                let integrals = [
+                    s2.sub(s1),
+                    c1.sub(c2),
+                    d.scale(0.5).add(&d2.scale(0.25)),
+                    s2.square().sub(&s1.square()).scale(0.5),
+                    d.scale(0.5).sub(&d2.scale(0.25)),
+                ];
+                for (t, x) in sum.iter_mut().zip(&integrals) {
+                    *t = t.add(&gain.mul(x));
                 }
+            }
+            for k in 0..6 {
+                let (w, kk) = (&fw[k], &fk[k]);
+                let coefficients = [
+                    w[0].clone(),
+                    w[1].clone(),
+                    kk[0][0].clone(),
+                    kk[0][1].add(&kk[1][0]),
+                    kk[1][1].clone(),
+                ];
+                let flux = coefficients
+                    .iter()
+                    .zip(&sum)
+                    .fold(zero.clone(), |f, (a, x)| f.add(&a.mul(x)));
+                let v = rho.mul(&flux);
+                right[k] = right[k].add(&v);
+                left[k] = left[k].add(&v);
             }
             let df = quality_gradient::<A>(&agent.state, &agent.limits);
             let mass = |a: &A| a.mul(&rho);
