@@ -168,7 +168,9 @@ pub fn tighten(p: &Param, guess: f64, counters: &ParamCounters) -> (f64, f64) {
     let mut step = 2.0 * f64::EPSILON;
     for _ in 0..16 {
         let (a, b) = ((g - step).max(lo), (g + step).min(hi));
-        if let (Some(sa), Some(sb)) = (sign(a), sign(b))
+        // b is tried only when a's sign is certified.
+        if let Some(sa) = sign(a)
+            && let Some(sb) = sign(b)
             && sa != sb
         {
             counters.sign.fetch_add(1, Ordering::Relaxed);
