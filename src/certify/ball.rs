@@ -231,6 +231,27 @@ impl Arith for Ball {
             self.mul(&Ball::exact(n))
         }
     }
+    /// X² with |X − a| ≤ r: X² − a² = (X − a)² + 2a(X − a), so r² + 2|a|·r bounds it (the
+    /// product's bound with both operands the same), plus the rounding of a²; a ball reaching
+    /// below 0 is cut to [0, hi].
+    #[inline]
+    fn square(&self) -> Self {
+        let v = self.v * self.v;
+        let r = if self.r == 0.0 {
+            ulp(v)
+        } else {
+            add_up(
+                add_up(mul_up(self.r, self.r), mul_up(2.0 * self.v.abs(), self.r)),
+                ulp(v),
+            )
+        };
+        let b = Ball::of(v, r);
+        if b.r > b.v {
+            Ball::between(0.0, b.hi())
+        } else {
+            b
+        }
+    }
     #[inline]
     fn neg(&self) -> Self {
         Ball {
@@ -293,6 +314,8 @@ mod tests {
                     let yb = Rational::from_f64(b).unwrap() - Rational::from_f64(rb).unwrap();
                     let checks = [
                         (x.scale(b), &xa * Rational::from_f64(b).unwrap()),
+                        (x.square(), Rational::from(&xa * &xa)),
+                        (y.square(), Rational::from(&yb * &yb)),
                         (x.add(&y), Rational::from(&xa + &yb)),
                         (x.sub(&y), Rational::from(&xa - &yb)),
                         (x.mul(&y), Rational::from(&xa * &yb)),
