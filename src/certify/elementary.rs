@@ -60,9 +60,10 @@ fn reciprocal_odd<A: Arith>(k: usize) -> A {
 
 /// atan x for any real interval x.
 ///
-/// At binary64 precision, for |x| ≤ 1: atan x = atan c + atan((x − c)/(1 + xc)) with c = j/8
-/// the nearest table point (|x − c| ≤ 1/16, so the argument is below 0.063 and the series
-/// short), atan c from a table computed once at 128 bits; a few ulps wide. Otherwise: halvings
+/// At binary64 precision, for |x| ≤ 1: atan x = atan c + atan((x − c)/(1 + xc)) with c = j/128
+/// the nearest table point (|x − c| ≤ 1/256 and xc ≥ 0 for a narrow x, so the argument is
+/// about 0.004 at most and the series four terms long), atan c from a table computed once at
+/// 128 bits; a few ulps wide. Otherwise: halvings
 /// y ↦ y/(1 + √(1 + y²)) (atan y = 2 atan of the result) until |y| < 0.1, then the series.
 ///
 /// ```
@@ -90,21 +91,26 @@ pub fn atan<A: Arith>(x: &A) -> A {
     atan_series(&y).scale(2f64.powi(halvings))
 }
 
-/// [atan(j/8)] for j = 0 … 8 as binary64 bounds, from 128-bit enclosures.
-fn table() -> &'static [(f64, f64); 9] {
-    static TABLE: std::sync::OnceLock<[(f64, f64); 9]> = std::sync::OnceLock::new();
+/// The table points c = j/128 of [`atan`] at binary64 precision, j = 0 … 128.
+const ATAN_STEPS: f64 = 128.0;
+
+/// [atan(j/128)] for j = 0 … 128 as binary64 bounds, from 128-bit enclosures.
+fn table() -> &'static [(f64, f64)] {
+    static TABLE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
     TABLE.get_or_init(|| {
-        std::array::from_fn(|j| {
-            let c = atan(&Big::<128>::exact(j as f64 / 8.0));
-            (c.lo(), c.hi())
-        })
+        (0..=ATAN_STEPS as usize)
+            .map(|j| {
+                let c = atan(&Big::<128>::exact(j as f64 / ATAN_STEPS));
+                (c.lo(), c.hi())
+            })
+            .collect()
     })
 }
 
 fn atan_table<A: Arith>(x: &A) -> A {
     let mid = 0.5 * (x.lo() + x.hi());
-    let j = (mid.abs() * 8.0).round().min(8.0);
-    let c = mid.signum() * j / 8.0;
+    let j = (mid.abs() * ATAN_STEPS).round().min(ATAN_STEPS);
+    let c = mid.signum() * j / ATAN_STEPS;
     let (lo, hi) = table()[j as usize];
     let base = if c < 0.0 {
         A::between(-hi, -lo)
