@@ -21,14 +21,15 @@ pub struct GradientEnclosure<A> {
     pub left: [A; 6],
 }
 
-/// ∂q(φ)/∂X_k = offset_k + matrix_k·u(φ) of [`crate::coverage::BoundaryVelocity::of`], the
-/// real-number formulas at the exact state.
-struct Velocity<A> {
-    offset: [[A; 2]; 6],
-    matrix: [[[A; 2]; 2]; 6],
-}
-
-fn velocity<A: Arith>(s: &AgentState, r: f64) -> Velocity<A> {
+/// The flux coefficients of each derivative k in `[x, y, z, θ, h, δ]` order: with the boundary
+/// velocity ∂q(φ)/∂X_k = o_k + A_k·u(φ) of [`crate::coverage::BoundaryVelocity::of`] (the
+/// real-number formulas at the exact state) and J = JMR of the agent's ellipse matrix `m`,
+/// [w_k, K_k] = [o_kᵀJ, A_kᵀJ] of `Flux::of` in [`crate::coverage::gradient`], returned as
+/// (w_k0, w_k1, K_k00, K_k01 + K_k10, K_k11), the factors of (∫cos, ∫sin, ∫cos², ∫cos·sin,
+/// ∫sin²). The velocities have the form o_k = dm_k·ω, A_k = [da_k·ω | db_k·ω⊥] for z, h, δ
+/// (ω = (cos θ, sin θ), ω⊥ = (−sin θ, cos θ)), o_θ = z·t̄·ω⊥, A_θ = [g_a·ω⊥ | −g_b·ω] and unit
+/// offsets for x and y, so ωᵀJ and ω⊥ᵀJ are formed once (an exact regrouping).
+fn flux_coefficients<A: Arith>(s: &AgentState, r: f64, m: &[[f64; 2]; 2]) -> [[A; 5]; 6] {
     let (h, d) = (A::exact(s.h), A::exact(s.delta));
     let one = A::exact(1.0);
     // tan(h ± δ) = (tan h ± tan δ)/(1 ∓ tan h·tan δ), exact wherever cos h, cos δ and
@@ -48,45 +49,57 @@ fn velocity<A: Arith>(s: &AgentState, r: f64) -> Velocity<A> {
     let wp = [sin.neg(), cos];
     let z = A::exact(s.z);
     let root = one.add(&half_sum.square()).sqrt();
-    let a = z.mul(&half_diff);
-    let b = z.mul(&tan_d).mul(&root);
+    let ga = z.mul(&half_diff).sub(&A::exact(r));
+    let gb = z.mul(&tan_d).mul(&root).sub(&A::exact(r));
+    let jmr = [[m[1][1], -m[1][0]], [-m[0][1], m[0][0]]].map(|r| r.map(A::exact));
+    // ωᵀJ and ω⊥ᵀJ.
+    let times_j = |v: &[A; 2]| [0, 1].map(|j| v[0].mul(&jmr[0][j]).add(&v[1].mul(&jmr[1][j])));
+    let (wj, pj) = (times_j(&w), times_j(&wp));
     let zero = A::exact(0.0);
-    // d/d(x, y, z, θ, h, δ) of z·g(h, δ): [0, 0, g, 0, z·∂_h g, z·∂_δ g].
-    let scaled = |g: &A, dh: &A, dd: &A| {
+    let unit = |k: usize| {
         let o = zero.clone();
-        [o.clone(), o.clone(), g.clone(), o, z.mul(dh), z.mul(dd)]
-    };
-    let da = scaled(&half_diff, &dsec, &ssec);
-    let dm = scaled(&half_sum, &ssec, &dsec);
-    let db = [
-        zero.clone(),
-        zero.clone(),
-        tan_d.mul(&root),
-        zero.clone(),
-        z.mul(&tan_d).mul(&half_sum).mul(&ssec).div(&root),
-        z.mul(
-            &one.add(&tan_d.square())
-                .mul(&root)
-                .add(&tan_d.mul(&half_sum).mul(&dsec).div(&root)),
-        ),
-    ];
-    let (ga, gb) = (a.sub(&A::exact(r)), b.sub(&A::exact(r)));
-    let mut offset: [[A; 2]; 6] = std::array::from_fn(|k| [w[0].mul(&dm[k]), w[1].mul(&dm[k])]);
-    let mut matrix: [[[A; 2]; 2]; 6] = std::array::from_fn(|k| {
         [
-            [w[0].mul(&da[k]), wp[0].mul(&db[k])],
-            [w[1].mul(&da[k]), wp[1].mul(&db[k])],
+            jmr[k][0].clone(),
+            jmr[k][1].clone(),
+            o.clone(),
+            o.clone(),
+            o,
         ]
-    });
-    offset[0] = [one.clone(), zero.clone()];
-    offset[1] = [zero.clone(), one];
+    };
+    // o = dm·ω, A = [da·ω | db·ω⊥]: w = dm·ωᵀJ, K = [da·ωᵀJ; db·ω⊥ᵀJ] (rows).
+    let along = |dm: A, da: A, db: A| {
+        [
+            dm.mul(&wj[0]),
+            dm.mul(&wj[1]),
+            da.mul(&wj[0]),
+            da.mul(&wj[1]).add(&db.mul(&pj[0])),
+            db.mul(&pj[1]),
+        ]
+    };
     let off = z.mul(&half_sum);
-    offset[3] = [wp[0].mul(&off), wp[1].mul(&off)];
-    matrix[3] = [
-        [wp[0].mul(&ga), w[0].mul(&gb).neg()],
-        [wp[1].mul(&ga), w[1].mul(&gb).neg()],
+    let theta = [
+        off.mul(&pj[0]),
+        off.mul(&pj[1]),
+        ga.mul(&pj[0]),
+        ga.mul(&pj[1]).sub(&gb.mul(&wj[0])),
+        gb.mul(&wj[1]).neg(),
     ];
-    Velocity { offset, matrix }
+    // d/d(z, h, δ) of z·g(h, δ): g, z·∂_h g, z·∂_δ g for g = half_sum (dm), half_diff (da),
+    // tan δ·root (db).
+    let db_h = z.mul(&tan_d).mul(&half_sum).mul(&ssec).div(&root);
+    let db_d = z.mul(
+        &one.add(&tan_d.square())
+            .mul(&root)
+            .add(&tan_d.mul(&half_sum).mul(&dsec).div(&root)),
+    );
+    [
+        unit(0),
+        unit(1),
+        along(half_sum.clone(), half_diff.clone(), tan_d.mul(&root)),
+        theta,
+        along(z.mul(&ssec), z.mul(&dsec), db_h),
+        along(z.mul(&dsec), z.mul(&ssec), db_d),
+    ]
 }
 
 /// dp/dx of eq. (13), 4t(t² − 1)/w, enclosed (0 when x_max = x_min).
@@ -157,19 +170,7 @@ pub fn gradients<A: Arith>(
             if arr.curves[c].owners.len() > 1 {
                 return None;
             }
-            let vel = velocity::<A>(&agent.state, agent.limits.r);
-            let m = e.matrix();
-            // Flux::of in crate::coverage::gradient: w_k = o_kᵀ·JMR, K_k = A_kᵀ·JMR.
-            let jmr = [[m[1][1], -m[1][0]], [-m[0][1], m[0][0]]].map(|r| r.map(A::exact));
-            let fw: [[A; 2]; 6] = std::array::from_fn(|k| {
-                let o = &vel.offset[k];
-                [0, 1].map(|j| o[0].mul(&jmr[0][j]).add(&o[1].mul(&jmr[1][j])))
-            });
-            let fk: [[[A; 2]; 2]; 6] = std::array::from_fn(|k| {
-                let a = &vel.matrix[k];
-                [0, 1]
-                    .map(|r| [0, 1].map(|j| a[0][r].mul(&jmr[0][j]).add(&a[1][r].mul(&jmr[1][j]))))
-            });
+            let coefficients = flux_coefficients::<A>(&agent.state, agent.limits.r, &e.matrix());
             // The flux is linear in the arc integrals I = (∫cos, ∫sin, ∫cos², ∫cos·sin, ∫sin²):
             // Σ_e g_e·(F_k·I_e) = F_k·(Σ_e g_e·I_e), so the gain-weighted integrals are summed
             // over the sub-arcs first and met with each derivative's coefficients once.
@@ -204,16 +205,8 @@ pub fn gradients<A: Arith>(
                     *t = t.add(&gain.mul(x));
                 }
             }
-            for k in 0..6 {
-                let (w, kk) = (&fw[k], &fk[k]);
-                let coefficients = [
-                    w[0].clone(),
-                    w[1].clone(),
-                    kk[0][0].clone(),
-                    kk[0][1].add(&kk[1][0]),
-                    kk[1][1].clone(),
-                ];
-                let flux = coefficients
+            for (k, c) in coefficients.iter().enumerate() {
+                let flux = c
                     .iter()
                     .zip(&sum)
                     .fold(zero.clone(), |f, (a, x)| f.add(&a.mul(x)));
