@@ -50,13 +50,21 @@ fn down(x: f64) -> f64 {
 fn ulp(v: f64) -> f64 {
     let a = v.abs();
     if a >= 1e-290 {
-        0.5 * (a.next_up() - a)
+        // |v| ∈ [2^e, 2^(e+1)) (or not finite): the gap is 2^(e−52), and 2^e is v's bit
+        // pattern with the sign and fraction cleared; times 2⁻⁵³ exactly (e ≥ −964 keeps it
+        // normal). An infinite v gives +∞.
+        f64::from_bits(a.to_bits() & EXPONENT) * HALF_EPSILON
     } else {
         // Below the normal range the error is at most 2⁻¹⁰⁷⁵; RADIUS_FLOOR bounds it and keeps
         // subnormals out of the radius arithmetic.
         RADIUS_FLOOR
     }
 }
+
+/// The exponent field of a binary64.
+const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+/// 2⁻⁵³.
+const HALF_EPSILON: f64 = f64::EPSILON / 2.0;
 
 /// a + b and an upper bound of its rounding error: Knuth's TwoSum error, exact unless the sum
 /// overflows (then the ball is unbounded anyway).
@@ -220,13 +228,22 @@ impl Arith for Ball {
     fn precision() -> f64 {
         f64::EPSILON / 2.0
     }
-    /// n·self, exact for n = ±2^k with k ≥ 0: |n·v| ≥ |v| cannot underflow, and an overflow
-    /// gives the whole line (`Ball::of`).
+    /// n·self, exact for a normal n = ±2^k when v = 0 or n·v is normal: a product by a power of
+    /// two is exact unless it leaves the normal range; an overflow gives the whole line and a
+    /// radius below the normal range is raised to `RADIUS_FLOOR` (`Ball::of`).
     #[inline]
     fn scale(&self, n: f64) -> Self {
-        let power_of_two = n.abs() >= 1.0 && n.is_finite() && n.to_bits() << 12 == 0;
-        if power_of_two {
-            Ball::of(self.v * n, self.r * n.abs())
+        let power_of_two = n.is_normal() && n.to_bits() << 12 == 0;
+        let v = self.v * n;
+        if power_of_two && (self.v == 0.0 || v.abs() >= f64::MIN_POSITIVE) {
+            // r·|n| is exact where normal; below the normal range (even 0) it is below the
+            // floor, which bounds it.
+            let r = if self.r == 0.0 {
+                0.0
+            } else {
+                (self.r * n.abs()).max(RADIUS_FLOOR)
+            };
+            Ball::of(v, r)
         } else {
             self.mul(&Ball::exact(n))
         }
@@ -314,6 +331,11 @@ mod tests {
                     let yb = Rational::from_f64(b).unwrap() - Rational::from_f64(rb).unwrap();
                     let checks = [
                         (x.scale(b), &xa * Rational::from_f64(b).unwrap()),
+                        (x.scale(0.25), &xa * Rational::from_f64(0.25).unwrap()),
+                        (
+                            x.scale(2f64.powi(-1000)),
+                            &xa * Rational::from_f64(2f64.powi(-1000)).unwrap(),
+                        ),
                         (x.square(), Rational::from(&xa * &xa)),
                         (y.square(), Rational::from(&yb * &yb)),
                         (x.add(&y), Rational::from(&xa + &yb)),
