@@ -32,8 +32,8 @@ const TIGHT: f64 = 16.0 * f64::EPSILON;
 
 /// The sign of the implicit form of `other` at the point of `on` at key (ellipse) or s
 /// (segment) `x`, an `f64` read exactly; `None` when the interval evaluation cannot tell.
-fn sign_at(on: &Curve, other: &Curve, x: f64) -> Option<bool> {
-    let v = form_at::<Ball>(on, other, x);
+fn sign_at(form: &Form<Ball>, x: f64) -> Option<bool> {
+    let v = form.at(x);
     if v.positive() {
         Some(true)
     } else if v.negative() {
@@ -55,58 +55,90 @@ pub(crate) fn chart(key: f64) -> (f64, f64) {
     }
 }
 
-/// A positive multiple of the implicit form of `other` at the point of `on` with parameter `x`:
-/// on an ellipse the homogeneous point X = c(1 + w²) + M(±(1 − w²), 2w) over 1 + w² > 0.
-fn form_at<A: Arith>(on: &Curve, other: &Curve, x: f64) -> A {
-    match on {
-        Curve::Ellipse(a) => {
-            let (w, sign) = chart(x);
-            let w = A::exact(w);
-            let w2 = w.square();
-            let one = A::exact(1.0);
-            let den = one.add(&w2);
-            let u = [one.sub(&w2).scale(sign), w.scale(2.0)];
-            let mu = mat_vec(&a.matrix(), &u);
-            match other {
-                Curve::Ellipse(b) => {
-                    let g = sub_points::<A>(a.center(), b.center());
-                    let xh = [0, 1].map(|k| g[k].mul(&den).add(&mu[k]));
-                    implicit_offset(b, &xh, &den)
-                }
-                Curve::Segment(s) => {
-                    let g = sub_points::<A>(a.center(), s.start());
-                    let xh = [0, 1].map(|k| g[k].mul(&den).add(&mu[k]));
-                    cross(&direction(s), &xh)
-                }
+/// The implicit form of `other` along `on`, with what does not depend on the parameter (the
+/// offset of `on`'s centre or start from `other`'s, the directions, det M) enclosed once.
+struct Form<'a, A> {
+    on: &'a Curve,
+    /// `on`'s centre (or start) minus `other`'s centre (or start).
+    offset: [A; 2],
+    /// A segment `on`'s direction Q − P (unused on an ellipse).
+    along: [A; 2],
+    target: Target<A>,
+}
+
+/// The curve whose implicit form is evaluated.
+enum Target<A> {
+    /// G_b(p)·w² = |N(X)|² − D²·w² (N = adj M, D = det M).
+    Ellipse { adj: [[f64; 2]; 2], det: A },
+    /// (Q − P) × (p − P).
+    Segment { direction: [A; 2] },
+}
+
+impl<'a, A: Arith> Form<'a, A> {
+    fn new(on: &'a Curve, other: &'a Curve) -> Self {
+        let (from, along) = match on {
+            Curve::Ellipse(a) => (a.center(), [A::exact(0.0), A::exact(0.0)]),
+            Curve::Segment(s) => (s.start(), direction(s)),
+        };
+        let (to, target) = match other {
+            Curve::Ellipse(b) => {
+                let m = b.matrix();
+                let adj = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
+                (b.center(), Target::Ellipse { adj, det: det(b) })
             }
+            Curve::Segment(t) => (
+                t.start(),
+                Target::Segment {
+                    direction: direction(t),
+                },
+            ),
+        };
+        Form {
+            on,
+            offset: sub_points(from, to),
+            along,
+            target,
         }
-        Curve::Segment(s) => {
-            let sx = A::exact(x);
-            let f = direction::<A>(s);
-            match other {
-                Curve::Ellipse(b) => {
-                    let g = sub_points::<A>(s.start(), b.center());
-                    let p = [0, 1].map(|k| g[k].add(&sx.mul(&f[k])));
-                    implicit_offset(b, &p, &A::exact(1.0))
-                }
-                Curve::Segment(t) => {
-                    let g = sub_points::<A>(s.start(), t.start());
-                    let p = [0, 1].map(|k| g[k].add(&sx.mul(&f[k])));
-                    cross(&direction(t), &p)
-                }
+    }
+
+    /// A positive multiple of the implicit form of `other` at the point of `on` with
+    /// parameter `x`: on an ellipse the homogeneous point X = c(1 + w²) + M(±(1 − w²), 2w) over
+    /// 1 + w² > 0 (relative to `other`'s centre or start), on a segment p = P + s(Q − P).
+    fn at(&self, x: f64) -> A {
+        let g = &self.offset;
+        match self.on {
+            Curve::Ellipse(a) => {
+                let (w, sign) = chart(x);
+                let w = A::exact(w);
+                let w2 = w.square();
+                let one = A::exact(1.0);
+                let den = one.add(&w2);
+                let u = [one.sub(&w2).scale(sign), w.scale(2.0)];
+                let mu = mat_vec(&a.matrix(), &u);
+                let xh = [0, 1].map(|k| g[k].mul(&den).add(&mu[k]));
+                self.target.at(&xh, Some(&den))
+            }
+            Curve::Segment(_) => {
+                let sx = A::exact(x);
+                let p = [0, 1].map(|k| g[k].add(&sx.mul(&self.along[k])));
+                self.target.at(&p, None)
             }
         }
     }
 }
 
-/// |N(X)|² − D²·w² for the offset X = (p − c)·w of a point from ellipse `b`'s centre, N = adj M,
-/// D = det M: G_b(p)·w².
-fn implicit_offset<A: Arith>(b: &Ellipse, x: &[A; 2], w: &A) -> A {
-    let m = b.matrix();
-    let n = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
-    let y = mat_vec(&n, x);
-    let d = det::<A>(b).mul(w);
-    y[0].square().add(&y[1].square()).sub(&d.square())
+impl<A: Arith> Target<A> {
+    /// The form at the offset X = (p − c)·w (`w` = `None`: 1).
+    fn at(&self, x: &[A; 2], w: Option<&A>) -> A {
+        match self {
+            Target::Ellipse { adj, det } => {
+                let y = mat_vec(adj, x);
+                let d = w.map_or_else(|| det.clone(), |w| det.mul(w));
+                y[0].square().add(&y[1].square()).sub(&d.square())
+            }
+            Target::Segment { direction } => cross(direction, x),
+        }
+    }
 }
 
 /// det M of an ellipse, enclosed.
@@ -164,7 +196,8 @@ pub fn tighten(p: &Param, guess: f64, counters: &ParamCounters) -> (f64, f64) {
     } else {
         p.key()
     };
-    let sign = |x: f64| sign_at(&on, &other, x);
+    let form = Form::new(&on, &other);
+    let sign = |x: f64| sign_at(&form, x);
     let mut step = 2.0 * f64::EPSILON;
     for _ in 0..16 {
         let (a, b) = ((g - step).max(lo), (g + step).min(hi));
