@@ -61,11 +61,18 @@ fn unit_of_chart<A: Arith>(w_lo: f64, w_hi: f64, sign: f64) -> [A; 2] {
 /// charts give u = (0, ±1) there). w = 2 − κ on [1, 2] and −2 − κ on [−2, −1] are exact
 /// (Sterbenz's lemma), and decrease with κ.
 fn unit_of_keys<A: Arith>(a: f64, b: f64) -> [A; 2] {
-    let mut cuts = vec![a];
-    cuts.extend([-1.0, 1.0].into_iter().filter(|&c| a < c && c < b));
-    cuts.push(b);
+    // [a, b] cut at the chart boundaries inside it: at most three pieces.
+    let mut cuts = [a; 4];
+    let mut n = 1;
+    for c in [-1.0, 1.0] {
+        if a < c && c < b {
+            cuts[n] = c;
+            n += 1;
+        }
+    }
+    cuts[n] = b;
     let mut out: Option<[A; 2]> = None;
-    for w in cuts.windows(2) {
+    for w in cuts[..=n].windows(2) {
         let (x0, x1) = (w[0], w[1]);
         let mid = 0.5 * (x0 + x1);
         let piece = if mid > 1.0 {

@@ -29,7 +29,7 @@ const ENTIRE: Ball = Ball {
 /// the order of the floats is that of their bit patterns, so it is the next bit pattern; the
 /// rest (negatives, −0, +∞, NaN) take `next_up`.
 #[inline]
-fn up(x: f64) -> f64 {
+pub(crate) fn up(x: f64) -> f64 {
     let bits = x.to_bits();
     if bits < f64::INFINITY.to_bits() {
         f64::from_bits(bits + 1)

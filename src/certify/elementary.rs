@@ -3,6 +3,7 @@
 //! Machin's formula. Every remainder is added to the interval as `widen`, so the containment
 //! property carries over (proofs/enclosures.md §2).
 
+use super::ball::up;
 use super::big::Big;
 use super::interval::{Arith, Iv};
 use rug::Rational;
@@ -20,17 +21,17 @@ fn atan_series<A: Arith>(y: &A) -> A {
     }
     let target = A::precision() * rho / 16.0;
     // The remainder bound ρ^{2n+1}/(2n+1), each product and the quotient rounded up.
-    let (mut n, mut pow) = (1usize, (rho * rho).next_up() * rho);
+    let (mut n, mut pow) = (1usize, up(rho * rho) * rho);
     loop {
-        let r = (pow.next_up() / (2 * n + 1) as f64).next_up();
+        let r = up(up(pow) / (2 * n + 1) as f64);
         // Below the normal range the bound is negligible (and would not shrink further).
         if r <= target || pow < f64::MIN_POSITIVE {
             break;
         }
         n += 1;
-        pow = ((pow * rho).next_up() * rho).next_up();
+        pow = up(up(pow * rho) * rho);
     }
-    let r = (pow.next_up() / (2 * n + 1) as f64).next_up();
+    let r = up(up(pow) / (2 * n + 1) as f64);
     let y2 = y.square();
     let mut acc = reciprocal_odd::<A>(n - 1);
     for k in (0..n - 1).rev() {
@@ -161,7 +162,7 @@ fn taylor_sin_cos<A: Arith>(r: &A) -> (A, A) {
         bound *= rho / m as f64;
     }
     // ρ^m/m! as ∏ ρ/j, each product and quotient of non-negative numbers rounded up.
-    let rem = (1..=m).fold(1.0f64, |t, j| ((t * rho).next_up() / j as f64).next_up());
+    let rem = (1..=m).fold(1.0f64, |t, j| up(up(t * rho) / j as f64));
     let r2 = r.square();
     let divided: Option<Vec<A>> = (A::precision() < 1e-17 || m > 64).then(|| {
         let mut inv_fact = vec![A::exact(1.0)];
