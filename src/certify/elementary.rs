@@ -6,6 +6,7 @@
 use super::ball::up;
 use super::big::Big;
 use super::interval::{Arith, Iv};
+use crate::kernel::{rational_to_f64_down, rational_to_f64_up};
 use rug::Rational;
 use std::collections::BTreeMap;
 use std::sync::Mutex;
@@ -206,19 +207,40 @@ fn taylor_sin_cos<A: Arith>(r: &A) -> (A, A) {
 const TABLE_STEP: f64 = 32.0;
 const TABLE_HALF: usize = 26;
 
-/// [sin c_j] and [cos c_j] for c_j = j/32, j = −26 … 26, as binary64 bounds from 128-bit
-/// enclosures ([`taylor_sin_cos`] in [`Big`]`<128>`).
-fn sin_cos_table() -> &'static [[(f64, f64); 2]] {
-    static TABLE: std::sync::OnceLock<Vec<[(f64, f64); 2]>> = std::sync::OnceLock::new();
+/// A real v as head + [tail_lo, tail_hi]: the head an `f64`, the tail's bounds tiny, so a
+/// product with v is exact in its head and the tail adds about 2⁻¹⁰⁶ relative (a ball around
+/// a single `f64` could not be tighter than half an ulp).
+type Split = (f64, f64, f64);
+
+/// [sin c_j] and [cos c_j] for c_j = j/32, j = −26 … 26, each as a [`Split`] of a 128-bit
+/// enclosure ([`taylor_sin_cos`] in [`Big`]`<128>`): head = its lower bound rounded down,
+/// tail = [lo − head, hi − head] rounded outward.
+fn sin_cos_table() -> &'static [[Split; 2]] {
+    static TABLE: std::sync::OnceLock<Vec<[Split; 2]>> = std::sync::OnceLock::new();
+    let split = |x: &Big<128>| -> Split {
+        let head = x.lo();
+        let h = Rational::from_f64(head).expect("finite");
+        let (lo, hi) = (x.lo_exact().expect("finite"), x.hi_exact().expect("finite"));
+        (
+            head,
+            rational_to_f64_down(&Rational::from(lo - &h)),
+            rational_to_f64_up(&Rational::from(hi - &h)),
+        )
+    };
     TABLE.get_or_init(|| {
         (0..=2 * TABLE_HALF)
             .map(|k| {
                 let c = (k as f64 - TABLE_HALF as f64) / TABLE_STEP;
                 let (s, co) = taylor_sin_cos(&Big::<128>::exact(c));
-                [(s.lo(), s.hi()), (co.lo(), co.hi())]
+                [split(&s), split(&co)]
             })
             .collect()
     })
+}
+
+/// v·x for v given as a [`Split`]: head·x + tail·x.
+fn split_mul<A: Arith>(&(head, lo, hi): &Split, x: &A) -> A {
+    A::exact(head).mul(x).add(&A::between(lo, hi).mul(x))
 }
 
 /// sin r and cos r at binary64 precision: r = c + t with c = j/32 the nearest table point
@@ -230,10 +252,12 @@ fn reduced_sin_cos<A: Arith>(r: &A) -> (A, A) {
     if !j.is_finite() || j == 0.0 || j.abs() > TABLE_HALF as f64 {
         return taylor_sin_cos(r);
     }
-    let [(s_lo, s_hi), (c_lo, c_hi)] = sin_cos_table()[(j as i64 + TABLE_HALF as i64) as usize];
-    let (sc, cc) = (A::between(s_lo, s_hi), A::between(c_lo, c_hi));
+    let [sc, cc] = &sin_cos_table()[(j as i64 + TABLE_HALF as i64) as usize];
     let (st, ct) = taylor_sin_cos(&r.sub(&A::exact(j / TABLE_STEP)));
-    (sc.mul(&ct).add(&cc.mul(&st)), cc.mul(&ct).sub(&sc.mul(&st)))
+    (
+        split_mul(sc, &ct).add(&split_mul(cc, &st)),
+        split_mul(cc, &ct).sub(&split_mul(sc, &st)),
+    )
 }
 
 /// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the
