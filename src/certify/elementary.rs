@@ -350,6 +350,26 @@ mod tests {
     }
 
     #[test]
+    fn table_reduced_sin_cos_contain_the_256_bit_values() {
+        // Every table point's neighbourhood (c = j/32 ± 1/64) and the quadrant reductions.
+        let mut rng = crate::workload::Rng::new(17);
+        for k in 0..400 {
+            let x = if k < 106 {
+                (k as f64 - 53.0) / 32.0 + rng.range(-1.0, 1.0) / 64.0
+            } else {
+                rng.range(-8.0, 8.0)
+            };
+            let (s, c) = sin_cos(&crate::certify::Ball::exact(x));
+            let (bs, bc) = sin_cos(&Big::<256>::exact(x));
+            assert!(s.lo() <= bs.lo() && bs.hi() <= s.hi(), "sin {x}");
+            assert!(c.lo() <= bc.lo() && bc.hi() <= c.hi(), "cos {x}");
+            // The reduction carries π's enclosure times x/(π/2).
+            let tol = 2e-15 * x.abs().max(1.0);
+            assert!(s.width() < tol && c.width() < tol, "{x}: {s:?} {c:?}");
+        }
+    }
+
+    #[test]
     fn sin_cos_contain_known_values_and_libm() {
         let pi = Big::<256>::pi();
         let (s, c) = sin_cos(&pi.div(&Big::exact(6.0)));
