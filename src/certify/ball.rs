@@ -29,7 +29,7 @@ const ENTIRE: Ball = Ball {
 /// the order of the floats is that of their bit patterns, so it is the next bit pattern; the
 /// rest (negatives, −0, +∞, NaN) take `next_up`.
 #[inline]
-fn up(x: f64) -> f64 {
+pub(crate) fn up(x: f64) -> f64 {
     let bits = x.to_bits();
     if bits < f64::INFINITY.to_bits() {
         f64::from_bits(bits + 1)
@@ -50,13 +50,21 @@ fn down(x: f64) -> f64 {
 fn ulp(v: f64) -> f64 {
     let a = v.abs();
     if a >= 1e-290 {
-        0.5 * (a.next_up() - a)
+        // |v| ∈ [2^e, 2^(e+1)) (or not finite): the gap is 2^(e−52), and 2^e is v's bit
+        // pattern with the sign and fraction cleared; times 2⁻⁵³ exactly (e ≥ −964 keeps it
+        // normal). An infinite v gives +∞.
+        f64::from_bits(a.to_bits() & EXPONENT) * HALF_EPSILON
     } else {
         // Below the normal range the error is at most 2⁻¹⁰⁷⁵; RADIUS_FLOOR bounds it and keeps
         // subnormals out of the radius arithmetic.
         RADIUS_FLOOR
     }
 }
+
+/// The exponent field of a binary64.
+const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+/// 2⁻⁵³.
+const HALF_EPSILON: f64 = f64::EPSILON / 2.0;
 
 /// a + b and an upper bound of its rounding error: Knuth's TwoSum error, exact unless the sum
 /// overflows (then the ball is unbounded anyway).
@@ -220,15 +228,45 @@ impl Arith for Ball {
     fn precision() -> f64 {
         f64::EPSILON / 2.0
     }
-    /// n·self, exact for n = ±2^k with k ≥ 0: |n·v| ≥ |v| cannot underflow, and an overflow
-    /// gives the whole line (`Ball::of`).
+    /// n·self, exact for a normal n = ±2^k when v = 0 or n·v is normal: a product by a power of
+    /// two is exact unless it leaves the normal range; an overflow gives the whole line and a
+    /// radius below the normal range is raised to `RADIUS_FLOOR` (`Ball::of`).
     #[inline]
     fn scale(&self, n: f64) -> Self {
-        let power_of_two = n.abs() >= 1.0 && n.is_finite() && n.to_bits() << 12 == 0;
-        if power_of_two {
-            Ball::of(self.v * n, self.r * n.abs())
+        let power_of_two = n.is_normal() && n.to_bits() << 12 == 0;
+        let v = self.v * n;
+        if power_of_two && (self.v == 0.0 || v.abs() >= f64::MIN_POSITIVE) {
+            // r·|n| is exact where normal; below the normal range (even 0) it is below the
+            // floor, which bounds it.
+            let r = if self.r == 0.0 {
+                0.0
+            } else {
+                (self.r * n.abs()).max(RADIUS_FLOOR)
+            };
+            Ball::of(v, r)
         } else {
             self.mul(&Ball::exact(n))
+        }
+    }
+    /// X² with |X − a| ≤ r: X² − a² = (X − a)² + 2a(X − a), so r² + 2|a|·r bounds it (the
+    /// product's bound with both operands the same), plus the rounding of a²; a ball reaching
+    /// below 0 is cut to [0, hi].
+    #[inline]
+    fn square(&self) -> Self {
+        let v = self.v * self.v;
+        let r = if self.r == 0.0 {
+            ulp(v)
+        } else {
+            add_up(
+                add_up(mul_up(self.r, self.r), mul_up(2.0 * self.v.abs(), self.r)),
+                ulp(v),
+            )
+        };
+        let b = Ball::of(v, r);
+        if b.r > b.v {
+            Ball::between(0.0, b.hi())
+        } else {
+            b
         }
     }
     #[inline]
@@ -293,6 +331,13 @@ mod tests {
                     let yb = Rational::from_f64(b).unwrap() - Rational::from_f64(rb).unwrap();
                     let checks = [
                         (x.scale(b), &xa * Rational::from_f64(b).unwrap()),
+                        (x.scale(0.25), &xa * Rational::from_f64(0.25).unwrap()),
+                        (
+                            x.scale(2f64.powi(-1000)),
+                            &xa * Rational::from_f64(2f64.powi(-1000)).unwrap(),
+                        ),
+                        (x.square(), Rational::from(&xa * &xa)),
+                        (y.square(), Rational::from(&yb * &yb)),
                         (x.add(&y), Rational::from(&xa + &yb)),
                         (x.sub(&y), Rational::from(&xa - &yb)),
                         (x.mul(&y), Rational::from(&xa * &yb)),
