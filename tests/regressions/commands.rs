@@ -252,9 +252,24 @@ fn long_run(out: &Path) -> std::process::Child {
         .expect("start ptzcov")
 }
 
+/// Whether this process ignores signal number `signal`. Children inherit an ignored signal: a
+/// background job of a non-interactive shell ignores SIGINT, so there `kill -INT` cannot stop
+/// the run (found when `cargo test` ran as such a job).
+fn ignored(signal: u32) -> bool {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    (status.lines())
+        .find_map(|l| l.strip_prefix("SigIgn:"))
+        .and_then(|mask| u64::from_str_radix(mask.trim(), 16).ok())
+        .is_some_and(|mask| mask & (1 << (signal - 1)) != 0)
+}
+
 #[test]
 fn a_killed_run_leaves_no_output_and_the_next_run_cleans_up() {
-    for signal in ["INT", "TERM", "KILL"] {
+    for (signal, number) in [("INT", 2), ("TERM", 15), ("KILL", 9)] {
+        if ignored(number) {
+            eprintln!("SIG{signal} is ignored by this process and its children: not sent");
+            continue;
+        }
         let dir = scratch(&format!("killed_{signal}"));
         let out = dir.join("out");
         let mut child = long_run(&out);
