@@ -3,8 +3,10 @@
 //! Machin's formula. Every remainder is added to the interval as `widen`, so the containment
 //! property carries over (proofs/enclosures.md §2).
 
+use super::ball::up;
 use super::big::Big;
 use super::interval::{Arith, Iv};
+use crate::kernel::{rational_to_f64_down, rational_to_f64_up};
 use rug::Rational;
 use std::collections::BTreeMap;
 use std::sync::Mutex;
@@ -20,17 +22,17 @@ fn atan_series<A: Arith>(y: &A) -> A {
     }
     let target = A::precision() * rho / 16.0;
     // The remainder bound ρ^{2n+1}/(2n+1), each product and the quotient rounded up.
-    let (mut n, mut pow) = (1usize, (rho * rho).next_up() * rho);
+    let (mut n, mut pow) = (1usize, up(rho * rho) * rho);
     loop {
-        let r = (pow.next_up() / (2 * n + 1) as f64).next_up();
+        let r = up(up(pow) / (2 * n + 1) as f64);
         // Below the normal range the bound is negligible (and would not shrink further).
         if r <= target || pow < f64::MIN_POSITIVE {
             break;
         }
         n += 1;
-        pow = ((pow * rho).next_up() * rho).next_up();
+        pow = up(up(pow * rho) * rho);
     }
-    let r = (pow.next_up() / (2 * n + 1) as f64).next_up();
+    let r = up(up(pow) / (2 * n + 1) as f64);
     let y2 = y.square();
     let mut acc = reciprocal_odd::<A>(n - 1);
     for k in (0..n - 1).rev() {
@@ -60,9 +62,10 @@ fn reciprocal_odd<A: Arith>(k: usize) -> A {
 
 /// atan x for any real interval x.
 ///
-/// At binary64 precision, for |x| ≤ 1: atan x = atan c + atan((x − c)/(1 + xc)) with c = j/8
-/// the nearest table point (|x − c| ≤ 1/16, so the argument is below 0.063 and the series
-/// short), atan c from a table computed once at 128 bits; a few ulps wide. Otherwise: halvings
+/// At binary64 precision, for |x| ≤ 1: atan x = atan c + atan((x − c)/(1 + xc)) with c = j/128
+/// the nearest table point (|x − c| ≤ 1/256 and xc ≥ 0 for a narrow x, so the argument is
+/// about 0.004 at most and the series four terms long), atan c from a table computed once at
+/// 128 bits; a few ulps wide. Otherwise: halvings
 /// y ↦ y/(1 + √(1 + y²)) (atan y = 2 atan of the result) until |y| < 0.1, then the series.
 ///
 /// ```
@@ -90,21 +93,26 @@ pub fn atan<A: Arith>(x: &A) -> A {
     atan_series(&y).scale(2f64.powi(halvings))
 }
 
-/// [atan(j/8)] for j = 0 … 8 as binary64 bounds, from 128-bit enclosures.
-fn table() -> &'static [(f64, f64); 9] {
-    static TABLE: std::sync::OnceLock<[(f64, f64); 9]> = std::sync::OnceLock::new();
+/// The table points c = j/128 of [`atan`] at binary64 precision, j = 0 … 128.
+const ATAN_STEPS: f64 = 128.0;
+
+/// [atan(j/128)] for j = 0 … 128 as binary64 bounds, from 128-bit enclosures.
+fn table() -> &'static [(f64, f64)] {
+    static TABLE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
     TABLE.get_or_init(|| {
-        std::array::from_fn(|j| {
-            let c = atan(&Big::<128>::exact(j as f64 / 8.0));
-            (c.lo(), c.hi())
-        })
+        (0..=ATAN_STEPS as usize)
+            .map(|j| {
+                let c = atan(&Big::<128>::exact(j as f64 / ATAN_STEPS));
+                (c.lo(), c.hi())
+            })
+            .collect()
     })
 }
 
 fn atan_table<A: Arith>(x: &A) -> A {
     let mid = 0.5 * (x.lo() + x.hi());
-    let j = (mid.abs() * 8.0).round().min(8.0);
-    let c = mid.signum() * j / 8.0;
+    let j = (mid.abs() * ATAN_STEPS).round().min(ATAN_STEPS);
+    let c = mid.signum() * j / ATAN_STEPS;
     let (lo, hi) = table()[j as usize];
     let base = if c < 0.0 {
         A::between(-hi, -lo)
@@ -119,48 +127,33 @@ fn atan_table<A: Arith>(x: &A) -> A {
     base.add(&atan_series(&t))
 }
 
-/// Enclosures of 1/j! for j < m: at binary64 precision from a table of [`Iv`] enclosures
-/// computed once (each from the previous by one division), otherwise by divisions in `A`.
-fn inverse_factorials<A: Arith>(m: usize) -> Vec<A> {
+/// 1/j! for j < 64 as binary64 bounds, from [`Iv`] enclosures computed once (each from the
+/// previous by one division).
+fn inverse_factorial_table() -> &'static [(f64, f64)] {
     static TABLE: std::sync::OnceLock<Vec<(f64, f64)>> = std::sync::OnceLock::new();
-    if A::precision() >= 1e-17 && m <= 64 {
-        let table = TABLE.get_or_init(|| {
-            let mut t = Iv::exact(1.0);
-            (0..64)
-                .map(|j| {
-                    if j > 0 {
-                        t = t.div(&Iv::exact(j as f64));
-                    }
-                    (t.lo(), t.hi())
-                })
-                .collect()
-        });
-        return table[..m]
-            .iter()
-            .map(|&(lo, hi)| A::between(lo, hi))
-            .collect();
-    }
-    let mut inv_fact = vec![A::exact(1.0)];
-    for j in 1..m {
-        let next = inv_fact[j - 1].div(&A::exact(j as f64));
-        inv_fact.push(next);
-    }
-    inv_fact
+    TABLE.get_or_init(|| {
+        let mut t = Iv::exact(1.0);
+        (0..64)
+            .map(|j| {
+                if j > 0 {
+                    t = t.div(&Iv::exact(j as f64));
+                }
+                (t.lo(), t.hi())
+            })
+            .collect()
+    })
 }
 
-/// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the
-/// nearest keeps |r| ≤ π/4 + width), Taylor series of r with the Lagrange remainder
-/// |r|^m/m! (every derivative of sin and cos is bounded by 1), then the quadrant.
-pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
-    let half_pi = A::pi().scale(0.5);
-    let mid = 0.5 * (x.lo() + x.hi());
-    let k = (mid / std::f64::consts::FRAC_PI_2).round();
-    if !k.is_finite() || k.abs() > 1e15 {
+/// sin r and cos r by their Taylor polynomials of degree m − 1, m chosen so that the Lagrange
+/// remainder ρ^m/m! (ρ ≥ |r|; every derivative of sin and cos is bounded by 1) is below the
+/// arithmetic's precision, that bound added. At binary64 precision the coefficients 1/j!
+/// come from [`inverse_factorial_table`], otherwise from divisions in `A`.
+fn taylor_sin_cos<A: Arith>(r: &A) -> (A, A) {
+    let rho = r.mag();
+    if !rho.is_finite() {
         let unit = A::between(-1.0, 1.0);
         return (unit.clone(), unit);
     }
-    let r = x.sub(&half_pi.scale(k));
-    let rho = r.mag();
     let target = A::precision() / 16.0;
     // Terms r^j/j! for j = 0 … m − 1; remainder ρ^m/m!.
     let mut m = 2usize;
@@ -170,9 +163,23 @@ pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
         bound *= rho / m as f64;
     }
     // ρ^m/m! as ∏ ρ/j, each product and quotient of non-negative numbers rounded up.
-    let rem = (1..=m).fold(1.0f64, |t, j| ((t * rho).next_up() / j as f64).next_up());
+    let rem = (1..=m).fold(1.0f64, |t, j| up(up(t * rho) / j as f64));
     let r2 = r.square();
-    let inv_fact = inverse_factorials::<A>(m);
+    let divided: Option<Vec<A>> = (A::precision() < 1e-17 || m > 64).then(|| {
+        let mut inv_fact = vec![A::exact(1.0)];
+        for j in 1..m {
+            let next = inv_fact[j - 1].div(&A::exact(j as f64));
+            inv_fact.push(next);
+        }
+        inv_fact
+    });
+    let inverse_factorial = |j: usize| match &divided {
+        Some(v) => v[j].clone(),
+        None => {
+            let (lo, hi) = inverse_factorial_table()[j];
+            A::between(lo, hi)
+        }
+    };
     // cos r = Σ (−1)^i r^{2i}/(2i)!, sin r = r Σ (−1)^i r^{2i}/(2i+1)!: Horner in r² from the
     // highest even (odd) power below m.
     let horner = |first: usize| {
@@ -182,8 +189,8 @@ pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
             j += 2;
         }
         loop {
-            let c = &inv_fact[j];
-            let c = if (j / 2) % 2 == 1 { c.neg() } else { c.clone() };
+            let c = inverse_factorial(j);
+            let c = if (j / 2) % 2 == 1 { c.neg() } else { c };
             acc = c.add(&r2.mul(&acc));
             if j < 2 {
                 break;
@@ -192,8 +199,84 @@ pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
         }
         acc
     };
-    let cos_r = horner(0).widen(rem);
-    let sin_r = r.mul(&horner(1)).widen(rem);
+    (r.mul(&horner(1)).widen(rem), horner(0).widen(rem))
+}
+
+/// The table points c_j = j/32 of [`reduced_sin_cos`], |j| ≤ `TABLE_HALF`: they cover
+/// |r| ≤ π/4 + 1/32.
+const TABLE_STEP: f64 = 32.0;
+const TABLE_HALF: usize = 26;
+
+/// A real v as head + [tail_lo, tail_hi]: the head an `f64`, the tail's bounds tiny, so a
+/// product with v is exact in its head and the tail adds about 2⁻¹⁰⁶ relative (a ball around
+/// a single `f64` could not be tighter than half an ulp).
+type Split = (f64, f64, f64);
+
+/// [sin c_j] and [cos c_j] for c_j = j/32, j = −26 … 26, each as a [`Split`] of a 128-bit
+/// enclosure ([`taylor_sin_cos`] in [`Big`]`<128>`): head = its lower bound rounded down,
+/// tail = [lo − head, hi − head] rounded outward.
+fn sin_cos_table() -> &'static [[Split; 2]] {
+    static TABLE: std::sync::OnceLock<Vec<[Split; 2]>> = std::sync::OnceLock::new();
+    let split = |x: &Big<128>| -> Split {
+        let head = x.lo();
+        let h = Rational::from_f64(head).expect("finite");
+        let (lo, hi) = (x.lo_exact().expect("finite"), x.hi_exact().expect("finite"));
+        (
+            head,
+            rational_to_f64_down(&Rational::from(lo - &h)),
+            rational_to_f64_up(&Rational::from(hi - &h)),
+        )
+    };
+    TABLE.get_or_init(|| {
+        (0..=2 * TABLE_HALF)
+            .map(|k| {
+                let c = (k as f64 - TABLE_HALF as f64) / TABLE_STEP;
+                let (s, co) = taylor_sin_cos(&Big::<128>::exact(c));
+                [split(&s), split(&co)]
+            })
+            .collect()
+    })
+}
+
+/// v·x for v given as a [`Split`]: head·x + tail·x.
+fn split_mul<A: Arith>(&(head, lo, hi): &Split, x: &A) -> A {
+    A::exact(head).mul(x).add(&A::between(lo, hi).mul(x))
+}
+
+/// sin r and cos r at binary64 precision: r = c + t with c = j/32 the nearest table point
+/// (any c is sound; the nearest keeps |t| ≤ 1/64 + width, so the series is short), then
+/// sin r = sin c·cos t + cos c·sin t and cos r = cos c·cos t − sin c·sin t.
+fn reduced_sin_cos<A: Arith>(r: &A) -> (A, A) {
+    let mid = 0.5 * (r.lo() + r.hi());
+    let j = (mid * TABLE_STEP).round();
+    if !j.is_finite() || j == 0.0 || j.abs() > TABLE_HALF as f64 {
+        return taylor_sin_cos(r);
+    }
+    let [sc, cc] = &sin_cos_table()[(j as i64 + TABLE_HALF as i64) as usize];
+    let (st, ct) = taylor_sin_cos(&r.sub(&A::exact(j / TABLE_STEP)));
+    (
+        split_mul(sc, &ct).add(&split_mul(cc, &st)),
+        split_mul(cc, &ct).sub(&split_mul(sc, &st)),
+    )
+}
+
+/// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the
+/// nearest keeps |r| ≤ π/4 + width), sin r and cos r by [`reduced_sin_cos`] at binary64
+/// precision and by [`taylor_sin_cos`] otherwise, then the quadrant.
+pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
+    let half_pi = A::pi().scale(0.5);
+    let mid = 0.5 * (x.lo() + x.hi());
+    let k = (mid / std::f64::consts::FRAC_PI_2).round();
+    if !k.is_finite() || k.abs() > 1e15 {
+        let unit = A::between(-1.0, 1.0);
+        return (unit.clone(), unit);
+    }
+    let r = x.sub(&half_pi.scale(k));
+    let (sin_r, cos_r) = if A::precision() >= 1e-17 {
+        reduced_sin_cos(&r)
+    } else {
+        taylor_sin_cos(&r)
+    };
     let q = (k as i64).rem_euclid(4);
     let (s, c) = match q {
         0 => (sin_r, cos_r),
@@ -263,6 +346,26 @@ mod tests {
             let f = atan(&Iv::between(x.lo(), x.hi()));
             assert!(f.lo() <= want.lo() && want.hi() <= f.hi());
             assert!(f.width() < 1e-14, "{}", f.width());
+        }
+    }
+
+    #[test]
+    fn table_reduced_sin_cos_contain_the_256_bit_values() {
+        // Every table point's neighbourhood (c = j/32 ± 1/64) and the quadrant reductions.
+        let mut rng = crate::workload::Rng::new(17);
+        for k in 0..400 {
+            let x = if k < 106 {
+                (k as f64 - 53.0) / 32.0 + rng.range(-1.0, 1.0) / 64.0
+            } else {
+                rng.range(-8.0, 8.0)
+            };
+            let (s, c) = sin_cos(&crate::certify::Ball::exact(x));
+            let (bs, bc) = sin_cos(&Big::<256>::exact(x));
+            assert!(s.lo() <= bs.lo() && bs.hi() <= s.hi(), "sin {x}");
+            assert!(c.lo() <= bc.lo() && bc.hi() <= c.hi(), "cos {x}");
+            // The reduction carries π's enclosure times x/(π/2).
+            let tol = 2e-15 * x.abs().max(1.0);
+            assert!(s.width() < tol && c.width() < tol, "{x}: {s:?} {c:?}");
         }
     }
 
