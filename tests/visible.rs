@@ -11,8 +11,8 @@ mod common;
 
 use common::{near_tangent_swarm, paper_limits, paper_region, random_swarm};
 use ptzcov::coverage::{
-    Agent, AgentState, CameraMode, GaussianBump, GaussianMixture, Partition, PartitionMethod,
-    Region, Swarm, Uniform, gradient, neighbors,
+    Agent, AgentGradient, AgentState, CameraMode, GaussianBump, GaussianMixture, Partition,
+    PartitionMethod, Region, Swarm, Uniform, gradient, neighbors,
 };
 use ptzcov::kernel::{Ellipse, Kernel};
 use ptzcov::workload::Rng;
@@ -117,17 +117,7 @@ fn agree(s: &Swarm) -> usize {
     }
     let pieces = |p: &Partition| p.cell_pieces(&p.loops(&k));
     assert_eq!(pieces(&v), pieces(&f), "cell pieces");
-    for (i, (gv, gf)) in gradient(&v, s).iter().zip(gradient(&f, s)).enumerate() {
-        for (a, b) in [
-            (gv.right, gf.right),
-            (gv.left, gf.left),
-            (gv.value, gf.value),
-        ] {
-            for c in 0..6 {
-                close(&format!("gradient of agent {i}, state {c}"), a[c], b[c]);
-            }
-        }
-    }
+    gradients_agree(&gradient(&v, s), &gradient(&f, s));
     assert_eq!(neighbors(&v), neighbors(&f), "neighbours");
     assert_eq!(v.regions_overlap(), f.regions_overlap(), "overlap");
     assert_eq!(v.regions_inside(), f.regions_inside(), "inside");
@@ -334,7 +324,23 @@ fn visible_partition_equals_the_full_one_heavy() {
     }
 }
 
-/// The visible step (prototype) against the full partition and its gradient, where it does not
+/// Both one-sided derivatives and the control law's value, agent by agent, to 1e-12.
+fn gradients_agree(got: &[AgentGradient], want: &[AgentGradient]) {
+    assert_eq!(got.len(), want.len(), "gradient lengths");
+    for (i, (gv, gf)) in got.iter().zip(want).enumerate() {
+        for (a, b) in [
+            (gv.right, gf.right),
+            (gv.left, gf.left),
+            (gv.value, gf.value),
+        ] {
+            for c in 0..6 {
+                close(&format!("gradient of agent {i}, state {c}"), a[c], b[c]);
+            }
+        }
+    }
+}
+
+/// The visible step against the full partition and its gradient, where it does not
 /// fall back; returns whether it ran.
 fn step_agrees(s: &Swarm) -> bool {
     let k = Kernel::new();
@@ -352,17 +358,7 @@ fn step_agrees(s: &Swarm) -> bool {
             close(&format!("{what} {i}"), *x, *y);
         }
     }
-    for (i, (gv, gf)) in v.gradient.iter().zip(gradient(&f, s)).enumerate() {
-        for (a, b) in [
-            (gv.right, gf.right),
-            (gv.left, gf.left),
-            (gv.value, gf.value),
-        ] {
-            for c in 0..6 {
-                close(&format!("gradient of agent {i}, state {c}"), a[c], b[c]);
-            }
-        }
-    }
+    gradients_agree(&v.gradient, &gradient(&f, s));
     true
 }
 

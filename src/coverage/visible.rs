@@ -3,8 +3,9 @@
 //! ([`super::hidden::visible_boundary`]), without building an arrangement. `None` (fall back to
 //! the partition) on anything it does not describe exactly: empty regions, non-finite or tied
 //! qualities, identical regions, vertices of three curves (Ω's corners included), a sample on a
-//! region's boundary without a strict cover. proofs/partition.md §7b proves it equal to the
-//! partition's; tests/visible.rs checks it against the full arrangement.
+//! region's boundary without a strict cover, a piece touching an edge of Ω. proofs/partition.md
+//! §7b proves it equal to the partition's; tests/visible.rs checks it against the full
+//! arrangement.
 
 use super::gradient::{AgentGradient, Flux, flux_over, steepest};
 use super::hidden::{End, Span, visible_boundary};
@@ -79,8 +80,18 @@ pub(crate) fn visible_step_of<K: ConicKernel + ?Sized>(
     let mut area = vec![0.0; n];
     let mut mass = vec![0.0; n];
     let mut right = vec![[0.0; 6]; n];
+    // A piece between its cuts by Ω's edges lies inside or outside Ω; a sample on an edge is a
+    // tangency the pieces do not describe: `None` falls back.
     let inside_omega = |sample: &SamplePoint| {
-        (edges.iter()).all(|s| kernel.side_at(sample, &Curve::Segment(*s)) == Side::Inside)
+        let mut inside = true;
+        for s in &edges {
+            match kernel.side_at(sample, &Curve::Segment(*s)) {
+                Side::On => return None,
+                Side::Outside => inside = false,
+                Side::Inside => {}
+            }
+        }
+        Some(inside)
     };
     for b in &rec.pieces {
         let e = el(b.owner);
@@ -106,7 +117,7 @@ pub(crate) fn visible_step_of<K: ConicKernel + ?Sized>(
         let gain = (f_i - m_out).max(0.0);
         for (span, at) in parts {
             let sample = kernel.sample_point(&Curve::Ellipse(e), &at);
-            if !inside_omega(&sample) {
+            if !inside_omega(&sample)? {
                 continue;
             }
             let arc = arc_span(kernel, &e, &span);
