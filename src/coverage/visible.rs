@@ -35,6 +35,24 @@ pub struct VisibleStep {
 }
 
 /// The step of `swarm` from its visible boundary; `None` where it must fall back.
+///
+/// ```
+/// use ptzcov::coverage::visible::visible_step;
+/// use ptzcov::coverage::{Agent, AgentLimits, AgentState, CameraMode, Partition, PartitionMethod, Region, Swarm};
+/// use ptzcov::kernel::Kernel;
+/// let omega = Region::new(vec![[0.0, 0.0], [4.0, 0.0], [4.0, 4.0], [0.0, 4.0]]).unwrap();
+/// let limits = AgentLimits { z_min: 0.5, z_max: 3.0, h_max: 0.8, delta_min: 0.2, delta_max: 0.7, r: 0.1 };
+/// let at = |x: f64, z: f64| Agent {
+///     state: AgentState { x, y: 2.0, z, theta: 0.0, h: 0.0, delta: 0.5 },
+///     limits,
+/// };
+/// let swarm = Swarm::new(omega, vec![at(2.0, 1.0), at(2.3, 1.2), at(1.8, 1.5)], CameraMode::Ptz);
+/// let k = Kernel::new();
+/// let v = visible_step(&swarm, &k).expect("no ties, no degenerate contact");
+/// let p = Partition::with_method(&swarm, &k, PartitionMethod::Full);
+/// assert!((v.objective - p.objective()).abs() < 1e-12);
+/// assert!((v.cell_area[1] - p.cell_area()[1]).abs() < 1e-12);
+/// ```
 pub fn visible_step<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Option<VisibleStep> {
     visible_step_of(swarm, &StepInput::of(swarm), kernel)
 }
