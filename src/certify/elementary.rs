@@ -202,7 +202,7 @@ fn taylor_sin_cos<A: Arith>(r: &A) -> (A, A) {
     (r.mul(&horner(1)).widen(rem), horner(0).widen(rem))
 }
 
-/// The table points c_j = j/32 of [`reduced_sin_cos`], |j| ≤ `TABLE_HALF`: they cover
+/// The table points c_j = j/32 of `reduced_sin_cos`, |j| ≤ `TABLE_HALF`: they cover
 /// |r| ≤ π/4 + 1/32.
 const TABLE_STEP: f64 = 32.0;
 const TABLE_HALF: usize = 26;
@@ -213,7 +213,7 @@ const TABLE_HALF: usize = 26;
 type Split = (f64, f64, f64);
 
 /// [sin c_j] and [cos c_j] for c_j = j/32, j = −26 … 26, each as a [`Split`] of a 128-bit
-/// enclosure ([`taylor_sin_cos`] in [`Big`]`<128>`): head = its lower bound rounded down,
+/// enclosure (`taylor_sin_cos` in [`Big`]`<128>`): head = its lower bound rounded down,
 /// tail = [lo − head, hi − head] rounded outward.
 fn sin_cos_table() -> &'static [[Split; 2]] {
     static TABLE: std::sync::OnceLock<Vec<[Split; 2]>> = std::sync::OnceLock::new();
@@ -261,8 +261,8 @@ fn reduced_sin_cos<A: Arith>(r: &A) -> (A, A) {
 }
 
 /// sin x and cos x: x − k·π/2 = r with k the nearest integer to x/(π/2) (any k is sound; the
-/// nearest keeps |r| ≤ π/4 + width), sin r and cos r by [`reduced_sin_cos`] at binary64
-/// precision and by [`taylor_sin_cos`] otherwise, then the quadrant.
+/// nearest keeps |r| ≤ π/4 + width), sin r and cos r by `reduced_sin_cos` at binary64
+/// precision and by `taylor_sin_cos` otherwise, then the quadrant.
 pub fn sin_cos<A: Arith>(x: &A) -> (A, A) {
     let half_pi = A::pi().scale(0.5);
     let mid = 0.5 * (x.lo() + x.hi());
