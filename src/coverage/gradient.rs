@@ -596,9 +596,9 @@ fn hidden_neighbors(p: &Partition, out: &mut [Vec<usize>]) {
         Curve::Ellipse(e) => Some((e, &c.owners[..])),
         Curve::Segment(_) => None,
     });
-    let kept: Vec<(Probe, &[usize])> = kept.map(|(e, o)| (Probe::new(&kernel, e), o)).collect();
+    let kept: Vec<(Probe, &[usize])> = kept.map(|(e, o)| (Probe::new(e), o)).collect();
     let hidden: Vec<(Probe, &[usize])> = (p.hidden.iter())
-        .map(|(i, e)| (Probe::new(&kernel, *e), std::slice::from_ref(i)))
+        .map(|(i, e)| (Probe::new(*e), std::slice::from_ref(i)))
         .collect();
     for (k, (h, _)) in p.hidden.iter().enumerate() {
         let probe = &hidden[k].0;

@@ -31,6 +31,19 @@ pub struct End {
     pub by: Curve,
 }
 
+impl End {
+    /// `points` as ends on the first curve of their pair (`on_first`) or on the second, each
+    /// met there by `by`.
+    fn all(points: &[IntersectionPoint], on_first: bool, by: Curve) -> Vec<End> {
+        (points.iter())
+            .map(|x| End {
+                p: if on_first { &x.on_first } else { &x.on_second }.clone(),
+                by,
+            })
+            .collect()
+    }
+}
+
 impl std::ops::Deref for End {
     type Target = Param;
     fn deref(&self) -> &Param {
@@ -63,6 +76,11 @@ impl Span {
                     || kernel.compare(p, first) != Ordering::Greater
             }
         }
+    }
+
+    /// Whether parameter `p` is an end of the piece (there a third curve meets its two).
+    pub(super) fn has_end<K: ConicKernel + ?Sized>(&self, kernel: &K, p: &Param) -> bool {
+        self.holds(kernel, p) && !self.strictly_holds(kernel, p)
     }
 
     /// Whether parameter `p` lies strictly inside the piece (not at an end).
@@ -229,13 +247,7 @@ fn examine<K: ConicKernel + ?Sized>(
         })
         .collect();
     let params: Vec<End> = (near.iter())
-        .flat_map(|(m, pts)| {
-            let by = set[*m].curve;
-            pts.iter().map(move |p| End {
-                p: p.on_first.clone(),
-                by,
-            })
-        })
+        .flat_map(|(m, pts)| End::all(pts, true, set[*m].curve))
         .collect();
     // Rule (a): each piece strictly inside some member, any member.
     let mut cover = Cover::new(set, &bbox);
@@ -362,12 +374,7 @@ fn join<K: ConicKernel + ?Sized>(
 ) {
     let curve = Curve::Ellipse(e);
     for (m, points) in x.near {
-        let params = (points.iter())
-            .map(|p| End {
-                p: p.on_second.clone(),
-                by: curve,
-            })
-            .collect();
+        let params = End::all(&points, false, curve);
         cut(kernel, &mut set[m], &curve, agent, params, rec);
     }
     set.push(Member {
@@ -402,20 +409,22 @@ fn cut_tied<K: ConicKernel + ?Sized>(
             }
             let (ca, cb) = (set[a].curve, set[b].curve);
             let (ga, gb) = (set[a].agent, set[b].agent);
-            let on_a = (x.points.iter())
-                .map(|p| End {
-                    p: p.on_first.clone(),
-                    by: cb,
-                })
-                .collect();
-            cut(kernel, &mut set[a], &cb, gb, on_a, rec);
-            let on_b = (x.points.iter())
-                .map(|p| End {
-                    p: p.on_second.clone(),
-                    by: ca,
-                })
-                .collect();
-            cut(kernel, &mut set[b], &ca, ga, on_b, rec);
+            cut(
+                kernel,
+                &mut set[a],
+                &cb,
+                gb,
+                End::all(&x.points, true, cb),
+                rec,
+            );
+            cut(
+                kernel,
+                &mut set[b],
+                &ca,
+                ga,
+                End::all(&x.points, false, ca),
+                rec,
+            );
         }
     }
 }
@@ -436,9 +445,7 @@ fn cut<K: ConicKernel + ?Sized>(
     let (mut finished, mut degenerate) = (Vec::new(), false);
     for arc in std::mem::take(&mut member.arcs) {
         // A common point at an arc's end is a vertex of three curves.
-        degenerate |= recording
-            && (params.iter())
-                .any(|p| arc.span.holds(kernel, p) && !arc.span.strictly_holds(kernel, p));
+        degenerate |= recording && params.iter().any(|p| arc.span.has_end(kernel, p));
         let inner: Vec<End> = (params.iter())
             .filter(|p| arc.span.strictly_holds(kernel, p))
             .cloned()

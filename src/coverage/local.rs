@@ -7,6 +7,7 @@ use super::partition::Partition;
 use super::swarm::Swarm;
 use crate::arrangement::candidates::{BBox, overlap, overlapping_pairs};
 use crate::kernel::{ConicKernel, Curve, Ellipse, EllipseRelation, Sample, SamplePoint, Side};
+use std::cell::OnceCell;
 
 /// What agent i computes on its own.
 #[derive(Debug, Clone, PartialEq)]
@@ -25,27 +26,33 @@ pub struct LocalView {
     pub gradient: AgentGradient,
 }
 
-/// A guaranteed region as [`regions_meet`] tests it: its box and four exact points of its
-/// boundary, made once per region and reused for every pair.
+/// A guaranteed region as [`regions_meet`] tests it: its box, and four exact points of its
+/// boundary made when a pair first needs them and reused for every other pair.
 pub(crate) struct Probe {
     ellipse: Ellipse,
     bbox: BBox,
-    points: [SamplePoint; 4],
+    points: OnceCell<[SamplePoint; 4]>,
 }
 
 impl Probe {
-    pub(crate) fn new<K: ConicKernel + ?Sized>(kernel: &K, ellipse: Ellipse) -> Probe {
-        let at = [
-            Sample::Key(0.0),
-            Sample::Key(1.0),
-            Sample::Key(-1.0),
-            Sample::Infinity,
-        ];
+    pub(crate) fn new(ellipse: Ellipse) -> Probe {
         Probe {
             ellipse,
             bbox: ellipse.bbox(),
-            points: at.map(|a| kernel.sample_point(&Curve::Ellipse(ellipse), &a)),
+            points: OnceCell::new(),
         }
+    }
+
+    fn points<K: ConicKernel + ?Sized>(&self, kernel: &K) -> &[SamplePoint; 4] {
+        self.points.get_or_init(|| {
+            let at = [
+                Sample::Key(0.0),
+                Sample::Key(1.0),
+                Sample::Key(-1.0),
+                Sample::Infinity,
+            ];
+            at.map(|a| kernel.sample_point(&Curve::Ellipse(self.ellipse), &a))
+        })
     }
 }
 
@@ -59,7 +66,8 @@ pub(crate) fn regions_meet<K: ConicKernel + ?Sized>(kernel: &K, a: &Probe, b: &P
         return false;
     }
     let touches = |p: &Probe, q: &Probe| {
-        (p.points.iter()).any(|s| kernel.side_at(s, &Curve::Ellipse(q.ellipse)) != Side::Outside)
+        (p.points(kernel).iter())
+            .any(|s| kernel.side_at(s, &Curve::Ellipse(q.ellipse)) != Side::Outside)
     };
     discs_overlap(&a.ellipse, &b.ellipse)
         || touches(a, b)
@@ -84,12 +92,10 @@ pub fn neighbors_of<K: ConicKernel + ?Sized>(swarm: &Swarm, i: usize, kernel: &K
     let Some(own) = ellipses[i] else {
         return Vec::new();
     };
-    let own = Probe::new(kernel, own);
+    let own = Probe::new(own);
     (0..swarm.agents.len())
         .filter(|&j| j != i)
-        .filter(|&j| {
-            ellipses[j].is_some_and(|e| regions_meet(kernel, &own, &Probe::new(kernel, e)))
-        })
+        .filter(|&j| ellipses[j].is_some_and(|e| regions_meet(kernel, &own, &Probe::new(e))))
         .collect()
 }
 
@@ -101,7 +107,7 @@ pub fn neighbor_lists<K: ConicKernel + ?Sized>(swarm: &Swarm, kernel: &K) -> Vec
         .filter(|&i| ellipses[i].is_some())
         .collect();
     let probes: Vec<Probe> = (present.iter())
-        .map(|&i| Probe::new(kernel, ellipses[i].expect("present")))
+        .map(|&i| Probe::new(ellipses[i].expect("present")))
         .collect();
     let boxes: Vec<BBox> = probes.iter().map(|p| p.bbox).collect();
     let mut neighbors = vec![Vec::new(); ellipses.len()];

@@ -119,7 +119,7 @@ pub(crate) fn visible_step_of<K: ConicKernel + ?Sized>(
                 by: Curve::Segment(edges[*k]),
             })
             .collect();
-        if cuts.iter().any(|c| at_end(kernel, &b.span, c)) {
+        if cuts.iter().any(|c| b.span.has_end(kernel, c)) {
             return None;
         }
         let inner: Vec<End> = (cuts.into_iter())
@@ -252,11 +252,6 @@ pub(crate) fn visible_step_of<K: ConicKernel + ?Sized>(
         gradient,
         pieces: rec.pieces.len(),
     })
-}
-
-/// Whether `c` is an end of `span` (a vertex of three curves there).
-fn at_end<K: ConicKernel + ?Sized>(kernel: &K, span: &Span, c: &Param) -> bool {
-    span.holds(kernel, c) && !span.strictly_holds(kernel, c)
 }
 
 /// The angles and end points of `span` on `e`, each end refined on `e` against its other curve.
