@@ -6,8 +6,9 @@
 //! rule, which refuses a step without enclosing it) and it is a *proven* non-decrease: a step
 //! still undecided after the refinement ladder is refused like a decrease and halved, and when
 //! the halvings run out on an undecided step the run stops with
-//! [`Stop::CertifiedResolution`]. The start's refinements are kept across its halvings. Fixed and flow modes accept by their own rules (fixed: every step; flow: H
-//! non-decreasing as computed, the flow integrator's safeguard), and each accepted step is then
+//! [`Stop::CertifiedResolution`]. The start's refinements are kept across its halvings. Fixed
+//! and flow modes accept by their own rules (fixed: every step; flow: H non-decreasing as
+//! computed, the flow integrator's safeguard), and each accepted step is then
 //! classified the same way, so a proven decrease there is reported, never hidden. Where H is
 //! not certified (a density that is not constant) the steps are [`StepClass::NotCertified`]
 //! and monotone mode falls back to the computed comparison.
