@@ -387,3 +387,34 @@ fn visible_step_equals_the_full_partition() {
     }
     assert!(ran >= 10, "the visible step ran on {ran} swarms only");
 }
+
+/// `s` moved by `d`: Ω's vertices and every agent's ground position.
+fn moved(s: &Swarm, d: [f64; 2]) -> Swarm {
+    let mut m = s.clone();
+    let vertices = (s.region.vertices().iter()).map(|v| [v[0] + d[0], v[1] + d[1]]);
+    m.region = Region::new(vertices.collect()).expect("a moved convex region");
+    for a in &mut m.agents {
+        a.state.x += d[0];
+        a.state.y += d[1];
+    }
+    m
+}
+
+/// The visible step works in Ω's local frame: a launched swarm at UTM-sized coordinates gives
+/// the H, areas, masses and gradient of the same swarm near the origin (the same swarm exactly:
+/// the near one is the far one moved back, and each of those subtractions is exact).
+#[test]
+fn visible_step_is_the_same_at_utm_offsets() {
+    let d = [3_145_728.0, -4_718_592.0];
+    let far = moved(&launched(11, 40), d);
+    let near = moved(&far, [-d[0], -d[1]]);
+    let k = Kernel::new();
+    let step = |s: &Swarm| ptzcov::coverage::visible::visible_step(s, &k).expect("no fallback");
+    let (a, b) = (step(&near), step(&far));
+    close("H", b.objective, a.objective);
+    close("neutral area", b.neutral_area, a.neutral_area);
+    for (i, (x, y)) in b.cell_area.iter().zip(&a.cell_area).enumerate() {
+        close(&format!("cell area {i}"), *x, *y);
+    }
+    gradients_agree(&b.gradient, &a.gradient);
+}
