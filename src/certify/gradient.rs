@@ -138,6 +138,19 @@ fn neg_part<A: Arith>(x: &A) -> A {
     pos(&x.neg()).neg()
 }
 
+/// max(q_i − m, 0) on sub-arc `ed` of agent i's curve, m the largest exact quality of the
+/// owners of the curves strictly containing it (0 if none): how much i's quality gains across
+/// it. The gradient reads a sub-arc only where this may be positive.
+pub(crate) fn sub_arc_gain<A: Arith>(p: &Partition, q: &[A], i: usize, ed: usize) -> A {
+    let arr = &p.arrangement;
+    let m_out = arr
+        .inside(ed)
+        .iter()
+        .flat_map(|&k| arr.curves[k as usize].owners.iter())
+        .fold(A::exact(0.0), |m, &j| m.max(&q[j]));
+    pos(&q[i].sub(&m_out))
+}
+
 /// The enclosures of the gradient of every agent of `swarm` (constant density `rho`) from its
 /// partition's end-point enclosures `ends`, area enclosures `areas` and quality enclosures `q`. `None` for an agent
 /// whose derivative needs more than closed forms: identical footprints (the flux is split
@@ -179,12 +192,7 @@ pub fn gradients<A: Arith>(
                 if arr.edges[ed].placement != Placement::Inside {
                     continue;
                 }
-                let m_out = arr
-                    .inside(ed)
-                    .iter()
-                    .flat_map(|&k| arr.curves[k as usize].owners.iter())
-                    .fold(zero.clone(), |m, &j| m.max(&q[j]));
-                let gain = pos(&q[i].sub(&m_out));
+                let gain = sub_arc_gain(p, q, i, ed);
                 if gain.hi() <= 0.0 {
                     continue;
                 }
