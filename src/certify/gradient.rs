@@ -21,15 +21,17 @@ pub struct GradientEnclosure<A> {
     pub left: [A; 6],
 }
 
-/// The flux coefficients of each derivative k in `[x, y, z, θ, h, δ]` order: with the boundary
-/// velocity ∂q(φ)/∂X_k = o_k + A_k·u(φ) of [`crate::coverage::BoundaryVelocity::of`] (the
-/// real-number formulas at the exact state) and J = JMR of the agent's ellipse matrix `m`,
-/// [w_k, K_k] = [o_kᵀJ, A_kᵀJ] of `Flux::of` in [`crate::coverage::gradient`], returned as
-/// (w_k0, w_k1, K_k00, K_k01 + K_k10, K_k11), the factors of (∫cos, ∫sin, ∫cos², ∫cos·sin,
-/// ∫sin²). The velocities have the form o_k = dm_k·ω, A_k = [da_k·ω | db_k·ω⊥] for z, h, δ
-/// (ω = (cos θ, sin θ), ω⊥ = (−sin θ, cos θ)), o_θ = z·t̄·ω⊥, A_θ = [g_a·ω⊥ | −g_b·ω] and unit
-/// offsets for x and y, so ωᵀJ and ω⊥ᵀJ are formed once (an exact regrouping).
-fn flux_coefficients<A: Arith>(s: &AgentState, r: f64, m: &[[f64; 2]; 2]) -> [[A; 5]; 6] {
+/// The boundary flux ∫(∂q/∂X_k × q′)dφ of each derivative k in `[x, y, z, θ, h, δ]` order,
+/// given the (gain-weighted) arc integrals `i` = (∫cos, ∫sin, ∫cos², ∫cos·sin, ∫sin²). With
+/// the boundary velocity ∂q(φ)/∂X_k = o_k + A_k·u(φ) of [`crate::coverage::BoundaryVelocity::of`]
+/// (the real-number formulas at the exact state) and J = JMR of the agent's ellipse matrix `m`,
+/// the flux is w_k·(i₀, i₁) + K_k : (i₂, i₃, i₄) with [w_k, K_k] = [o_kᵀJ, A_kᵀJ] of `Flux::of` in
+/// [`crate::coverage::gradient`]. The velocities have the form o_k = dm_k·ω,
+/// A_k = [da_k·ω | db_k·ω⊥] for z, h, δ (ω = (cos θ, sin θ), ω⊥ = (−sin θ, cos θ)),
+/// o_θ = z·t̄·ω⊥, A_θ = [g_a·ω⊥ | −g_b·ω] and unit offsets for x and y, so ωᵀJ and ω⊥ᵀJ and
+/// their dot products with (i₀, i₁) are formed once, and K_k : (i₂, i₃, i₄) from K_k's entries
+/// (exact regroupings).
+fn fluxes<A: Arith>(s: &AgentState, r: f64, m: &[[f64; 2]; 2], i: &[A; 5]) -> [A; 6] {
     let (h, d) = (A::exact(s.h), A::exact(s.delta));
     let one = A::exact(1.0);
     // tan(h ± δ) = (tan h ± tan δ)/(1 ∓ tan h·tan δ), exact wherever cos h, cos δ and
@@ -45,60 +47,45 @@ fn flux_coefficients<A: Arith>(s: &AgentState, r: f64, m: &[[f64; 2]; 2]) -> [[A
     let dsec = sp.sub(&sm).scale(0.5);
     let ssec = sp.add(&sm).scale(0.5);
     let (sin, cos) = sin_cos(&A::exact(s.theta));
-    let w = [cos.clone(), sin.clone()];
-    let wp = [sin.neg(), cos];
     let z = A::exact(s.z);
     let root = one.add(&half_sum.square()).sqrt();
     let ga = z.mul(&half_diff).sub(&A::exact(r));
-    let gb = z.mul(&tan_d).mul(&root).sub(&A::exact(r));
+    let tan_root = tan_d.mul(&root);
+    let gb = z.mul(&tan_root).sub(&A::exact(r));
     let jmr = [[m[1][1], -m[1][0]], [-m[0][1], m[0][0]]].map(|r| r.map(A::exact));
     // ωᵀJ and ω⊥ᵀJ.
-    let times_j = |v: &[A; 2]| [0, 1].map(|j| v[0].mul(&jmr[0][j]).add(&v[1].mul(&jmr[1][j])));
-    let (wj, pj) = (times_j(&w), times_j(&wp));
-    let zero = A::exact(0.0);
-    let unit = |k: usize| {
-        let o = zero.clone();
-        [
-            jmr[k][0].clone(),
-            jmr[k][1].clone(),
-            o.clone(),
-            o.clone(),
-            o,
-        ]
+    let times_j = |v0: &A, v1: &A| [0, 1].map(|j| v0.mul(&jmr[0][j]).add(&v1.mul(&jmr[1][j])));
+    let (wj, pj) = (times_j(&cos, &sin), times_j(&sin.neg(), &cos));
+    let dot = |v: &[A; 2]| v[0].mul(&i[0]).add(&v[1].mul(&i[1]));
+    let (a_w, a_p) = (dot(&wj), dot(&pj));
+    let unit = |k: usize| jmr[k][0].mul(&i[0]).add(&jmr[k][1].mul(&i[1]));
+    // K : (i₂, i₃, i₄) for K = [a·v | b·v'] (rows a·v, b·v'): the coefficient of i₃,
+    // a·v₁ + b·v'₀, is formed before its product (its parts can cancel).
+    let k_terms = |a: &A, v: &[A; 2], b: &A, v2: &[A; 2]| {
+        a.mul(&v[0])
+            .mul(&i[2])
+            .add(&a.mul(&v[1]).add(&b.mul(&v2[0])).mul(&i[3]))
+            .add(&b.mul(&v2[1]).mul(&i[4]))
     };
-    // o = dm·ω, A = [da·ω | db·ω⊥]: w = dm·ωᵀJ, K = [da·ωᵀJ; db·ω⊥ᵀJ] (rows).
-    let along = |dm: A, da: A, db: A| {
-        [
-            dm.mul(&wj[0]),
-            dm.mul(&wj[1]),
-            da.mul(&wj[0]),
-            da.mul(&wj[1]).add(&db.mul(&pj[0])),
-            db.mul(&pj[1]),
-        ]
-    };
-    let off = z.mul(&half_sum);
-    let theta = [
-        off.mul(&pj[0]),
-        off.mul(&pj[1]),
-        ga.mul(&pj[0]),
-        ga.mul(&pj[1]).sub(&gb.mul(&wj[0])),
-        gb.mul(&wj[1]).neg(),
-    ];
+    // o = dm·ω, A = [da·ω | db·ω⊥]: the flux is dm·(ωᵀJ·i₀₁) + K : i₂₃₄.
+    let along = |dm: &A, da: &A, db: &A| dm.mul(&a_w).add(&k_terms(da, &wj, db, &pj));
+    let theta = z
+        .mul(&half_sum)
+        .mul(&a_p)
+        .add(&k_terms(&ga, &pj, &gb.neg(), &wj));
     // d/d(z, h, δ) of z·g(h, δ): g, z·∂_h g, z·∂_δ g for g = half_sum (dm), half_diff (da),
-    // tan δ·root (db).
-    let db_h = z.mul(&tan_d).mul(&half_sum).mul(&ssec).div(&root);
-    let db_d = z.mul(
-        &one.add(&tan_d.square())
-            .mul(&root)
-            .add(&tan_d.mul(&half_sum).mul(&dsec).div(&root)),
-    );
+    // tan δ·root (db): ∂_h(tan δ·root) = tan δ·half_sum·ssec/root and
+    // ∂_δ(tan δ·root) = (1 + tan² δ)·root + tan δ·half_sum·dsec/root.
+    let lean = tan_d.mul(&half_sum).div(&root);
+    let db_h = lean.mul(&ssec);
+    let db_d = one.add(&tan_d.square()).mul(&root).add(&lean.mul(&dsec));
     [
         unit(0),
         unit(1),
-        along(half_sum.clone(), half_diff.clone(), tan_d.mul(&root)),
+        along(&half_sum, &half_diff, &tan_root),
         theta,
-        along(z.mul(&ssec), z.mul(&dsec), db_h),
-        along(z.mul(&dsec), z.mul(&ssec), db_d),
+        z.mul(&along(&ssec, &dsec, &db_h)),
+        z.mul(&along(&dsec, &ssec, &db_d)),
     ]
 }
 
@@ -143,12 +130,19 @@ fn neg_part<A: Arith>(x: &A) -> A {
 /// it. The gradient reads a sub-arc only where this may be positive.
 pub(crate) fn sub_arc_gain<A: Arith>(p: &Partition, q: &[A], i: usize, ed: usize) -> A {
     let arr = &p.arrangement;
-    let m_out = arr
+    // m lies in [max(0, lo_j), max(0, hi_j)] over the owners j (each q_j in [lo_j, hi_j]).
+    let (m_lo, m_hi) = arr
         .inside(ed)
         .iter()
         .flat_map(|&k| arr.curves[k as usize].owners.iter())
-        .fold(A::exact(0.0), |m, &j| m.max(&q[j]));
-    pos(&q[i].sub(&m_out))
+        .fold((0.0f64, 0.0f64), |(lo, hi), &j| {
+            (lo.max(q[j].lo()), hi.max(q[j].hi()))
+        });
+    if q[i].hi() <= m_lo {
+        // q_i ≤ m: no gain, exactly.
+        return A::exact(0.0);
+    }
+    pos(&q[i].sub(&A::between(m_lo, m_hi)))
 }
 
 /// The enclosures of the gradient of every agent of `swarm` (constant density `rho`) from its
@@ -183,11 +177,12 @@ pub fn gradients<A: Arith>(
             if arr.curves[c].owners.len() > 1 {
                 return None;
             }
-            let coefficients = flux_coefficients::<A>(&agent.state, agent.limits.r, &e.matrix());
             // The flux is linear in the arc integrals I = (∫cos, ∫sin, ∫cos², ∫cos·sin, ∫sin²):
             // Σ_e g_e·(F_k·I_e) = F_k·(Σ_e g_e·I_e), so the gain-weighted integrals are summed
-            // over the sub-arcs first and met with each derivative's coefficients once.
+            // over the sub-arcs first and met with each derivative's coefficients once (not at
+            // all when no sub-arc has a gain: the flux is 0).
             let mut sum: [A; 5] = std::array::from_fn(|_| zero.clone());
+            let mut gained = false;
             for &ed in &arr.curves[c].edges {
                 if arr.edges[ed].placement != Placement::Inside {
                     continue;
@@ -209,18 +204,18 @@ pub fn gradients<A: Arith>(
                     s2.square().sub(&s1.square()).scale(0.5),
                     d.scale(0.5).sub(&d2.scale(0.25)),
                 ];
+                gained = true;
                 for (t, x) in sum.iter_mut().zip(&integrals) {
                     *t = t.add(&gain.mul(x));
                 }
             }
-            for (k, c) in coefficients.iter().enumerate() {
-                let flux = c
-                    .iter()
-                    .zip(&sum)
-                    .fold(zero.clone(), |f, (a, x)| f.add(&a.mul(x)));
-                let v = rho.mul(&flux);
-                right[k] = right[k].add(&v);
-                left[k] = left[k].add(&v);
+            if gained {
+                let flux = fluxes(&agent.state, agent.limits.r, &e.matrix(), &sum);
+                for (k, f) in flux.iter().enumerate() {
+                    let v = rho.mul(f);
+                    right[k] = right[k].add(&v);
+                    left[k] = left[k].add(&v);
+                }
             }
             let df = quality_gradient::<A>(&agent.state, &agent.limits);
             let mass = |a: &A| a.mul(&rho);
