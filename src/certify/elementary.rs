@@ -175,9 +175,11 @@ fn coefficients() -> &'static Coefficients {
     })
 }
 
-/// ρ^n for ρ ≥ 0 with every product rounded up (an upper bound).
-fn power_up(rho: f64, n: u32) -> f64 {
-    (1..n).fold(rho, |p, _| up(p * rho))
+/// (a², a³, a⁶) for a ≥ 0, every product rounded up (upper bounds).
+fn powers_up(a: f64) -> (f64, f64, f64) {
+    let a2 = up(a * a);
+    let a3 = up(a2 * a);
+    (a2, a3, up(a3 * a3))
 }
 
 /// x widened by e, or x itself when e = 0 (`widen` rounds outward even then).
@@ -218,8 +220,8 @@ fn short_atan<A: Arith>(t: &A) -> A {
     let a = t0.abs();
     let t2 = t0 * t0;
     let p = t2 * t0 * coefficients().atan.eval(t2);
-    let a3 = power_up(a, 3);
-    let err = up(up(a3 * coefficients().atan.err) + up(power_up(a, 9) / 9.0));
+    let (_, a3, a6) = powers_up(a);
+    let err = up(up(a3 * coefficients().atan.err) + up(up(a6 * a3) / 9.0));
     widened(A::exact(t0).add(&A::exact(p)), up(err + w))
 }
 
@@ -375,11 +377,11 @@ fn short_sin_cos<A: Arith>(t: &A) -> Option<(A, A)> {
     let t2 = t0 * t0;
     let sin = t2 * t0 * c.sin.eval(t2);
     let one_minus_cos = t2 * c.one_minus_cos.eval(t2);
-    let (a2, a3) = (power_up(a, 2), power_up(a, 3));
+    let (a2, a3, a6) = powers_up(a);
     // 1/9! and 1/8! rounded to nearest, then up: upper bounds.
     let (inv9, inv8) = (up(1.0 / 362_880.0), up(1.0 / 40_320.0));
-    let sin_err = up(up(a3 * c.sin.err) + up(power_up(a, 9) * inv9));
-    let cos_err = up(up(a2 * c.one_minus_cos.err) + up(power_up(a, 8) * inv8));
+    let sin_err = up(up(a3 * c.sin.err) + up(up(a6 * a3) * inv9));
+    let cos_err = up(up(a2 * c.one_minus_cos.err) + up(up(a6 * a2) * inv8));
     Some((
         widened(A::exact(t0).add(&A::exact(sin)), up(sin_err + w)),
         widened(A::exact(one_minus_cos), up(cos_err + up(rho * w))),
