@@ -4,11 +4,12 @@
 
 use super::elementary::atan;
 use super::interval::Arith;
-use super::vertices::{ParamCounters, chart, cross, det, mat_vec, sub_points, tighten};
+use super::vertices::{ParamCounters, chart, cross, det, mat_vec, sub_points, tighten, unit_on};
 use crate::arrangement::Placement;
 use crate::coverage::{Label, Partition};
 use crate::kernel::{Curve, Param, angle_to_key};
 use rug::Rational;
+use std::sync::atomic::Ordering;
 
 /// Enclosures of a sub-arc's exact end points.
 #[derive(Debug, Clone)]
@@ -90,23 +91,30 @@ fn unit_of_keys<A: Arith>(a: f64, b: f64) -> [A; 2] {
     out.expect("at least one piece")
 }
 
-/// The enclosures of the end points of every sub-arc from certified key (or s) enclosures
-/// `[a, b]` of the parameters: `at(param, guess)` gives them. Per curve, the end of a sub-arc is
-/// the start of the next, so each position is enclosed once.
+/// The enclosures of the end points of the sub-arcs marked in `read` (`None` for the others)
+/// from certified key (or s) enclosures `[a, b]` of the parameters: `at(param, guess)` gives
+/// them. Per curve, the end of a sub-arc is the start of the next, so each position is
+/// enclosed once.
 fn edge_ends_with<A: Arith, P: Clone>(
     p: &Partition,
-    mut at: impl FnMut(&Param, f64) -> P,
+    read: &[bool],
+    order: &[usize],
+    mut at: impl FnMut(&Param, f64, Option<usize>, usize) -> P,
     arc_end: impl Fn(&P) -> (A, [A; 2]),
     piece_end: impl Fn(&P, &crate::kernel::Segment) -> [A; 2],
-) -> Vec<EdgeEnds<A>> {
+) -> Vec<Option<EdgeEnds<A>>> {
     let arr = &p.arrangement;
     let mut out: Vec<Option<EdgeEnds<A>>> = vec![None; arr.edges.len()];
     let two_pi = A::pi().scale(2.0);
-    for curve in &arr.curves {
+    for &c in order {
+        let curve = &arr.curves[c];
         let Some(&first) = curve.edges.first() else {
             continue;
         };
         let closed = arr.edges[first].from.is_none();
+        if !read[first] && curve.edges.iter().all(|&e| !read[e]) {
+            continue;
+        }
         if closed {
             // A closed curve meeting nothing: φ from −π to π.
             let pi = A::pi();
@@ -117,28 +125,43 @@ fn edge_ends_with<A: Arith, P: Clone>(
             });
             continue;
         }
-        let starts: Vec<P> = curve
-            .edges
-            .iter()
-            .map(|&e| {
-                let ed = &arr.edges[e];
-                let [from, _] = arr.end_params(e);
-                let guess = match curve.curve {
-                    Curve::Ellipse(_) => angle_to_key(ed.start),
-                    Curve::Segment(_) => ed.start,
-                };
-                at(from.expect("a sub-arc with vertices"), guess)
+        let edges = &curve.edges;
+        let n = edges.len();
+        let last = edges[n - 1];
+        // Position k is the start of sub-arc k and the end of sub-arc k − 1 (an ellipse's
+        // first position also ends its last sub-arc); it is enclosed once, if a sub-arc ending
+        // there is read.
+        let ellipse = matches!(curve.curve, Curve::Ellipse(_));
+        let wanted = |k: usize| {
+            (k < n && read[edges[k]])
+                || (k > 0 && read[edges[k - 1]])
+                || (ellipse && k == 0 && read[last])
+        };
+        let starts: Vec<Option<P>> = (0..n)
+            .map(|k| {
+                wanted(k).then(|| {
+                    let ed = &arr.edges[edges[k]];
+                    let [from, _] = arr.end_params(edges[k]);
+                    let guess = if ellipse {
+                        angle_to_key(ed.start)
+                    } else {
+                        ed.start
+                    };
+                    at(from.expect("a sub-arc with vertices"), guess, ed.from, c)
+                })
             })
             .collect();
-        let last = *curve.edges.last().expect("edges");
-        // Each position's end point is enclosed once: the end of sub-arc k is the start of
-        // sub-arc k + 1; an ellipse's last sub-arc wraps round to its first position.
         match &curve.curve {
             Curve::Ellipse(_) => {
-                let ends: Vec<(A, [A; 2])> = starts.iter().map(&arc_end).collect();
-                for (k, &e) in curve.edges.iter().enumerate() {
-                    let (phi1, u1) = ends[k].clone();
-                    let (mut phi2, u2) = ends.get(k + 1).unwrap_or(&ends[0]).clone();
+                let ends: Vec<Option<(A, [A; 2])>> =
+                    starts.iter().map(|q| q.as_ref().map(&arc_end)).collect();
+                for (k, &e) in edges.iter().enumerate() {
+                    if !read[e] {
+                        continue;
+                    }
+                    let end = |k: usize| ends[k].clone().expect("a read sub-arc's ends");
+                    let (phi1, u1) = end(k);
+                    let (mut phi2, u2) = end((k + 1) % n);
                     if e == last {
                         phi2 = phi2.add(&two_pi);
                     }
@@ -149,23 +172,50 @@ fn edge_ends_with<A: Arith, P: Clone>(
                 }
             }
             Curve::Segment(s) => {
-                let [_, to] = arr.end_params(last);
-                let tail = at(to.expect("a piece of Ω has ends"), arr.edges[last].end);
-                let ends: Vec<[A; 2]> = starts
+                let tail = wanted(n).then(|| {
+                    let [_, to] = arr.end_params(last);
+                    let ed = &arr.edges[last];
+                    at(to.expect("a piece of Ω has ends"), ed.end, ed.to, c)
+                });
+                let ends: Vec<Option<[A; 2]>> = starts
                     .iter()
                     .chain([&tail])
-                    .map(|q| piece_end(q, s))
+                    .map(|q| q.as_ref().map(|q| piece_end(q, s)))
                     .collect();
-                for (k, &e) in curve.edges.iter().enumerate() {
+                for (k, &e) in edges.iter().enumerate() {
+                    if !read[e] {
+                        continue;
+                    }
+                    let end = |k: usize| ends[k].clone().expect("a read sub-arc's ends");
                     out[e] = Some(EdgeEnds::Piece {
-                        points: [ends[k].clone(), ends[k + 1].clone()],
+                        points: [end(k), end(k + 1)],
                     });
                 }
             }
         }
     }
-    out.into_iter()
-        .map(|e| e.expect("every sub-arc is on a curve"))
+    out
+}
+
+/// The sub-arcs the areas and the gradient read: those with different labels on their two
+/// sides, and those of an agent's own curve across which its quality may gain
+/// ([`super::gradient::sub_arc_gain`]). The rest need no end points.
+pub fn read_sub_arcs<A: Arith>(p: &Partition, q: &[A]) -> Vec<bool> {
+    let arr = &p.arrangement;
+    let mut agent_of_curve = vec![None; arr.curves.len()];
+    for (i, c) in p.curve_of_agent.iter().enumerate() {
+        if let Some(c) = *c {
+            agent_of_curve[c] = Some(i);
+        }
+    }
+    (0..arr.edges.len())
+        .map(|e| {
+            let [l, r] = p.sides[e];
+            l != r
+                || (arr.edges[e].placement == Placement::Inside
+                    && agent_of_curve[arr.edges[e].curve]
+                        .is_some_and(|i| super::gradient::sub_arc_gain(p, q, i, e).hi() > 0.0))
+        })
         .collect()
 }
 
@@ -175,32 +225,135 @@ fn segment_point<A: Arith>(seg: &crate::kernel::Segment, s: &A) -> [A; 2] {
     [0, 1].map(|k| A::exact(seg.start()[k]).add(&s.mul(&f[k])))
 }
 
-/// The binary64 path: the kernel's key enclosures tightened by [`tighten`].
-pub fn edge_ends<A: Arith>(p: &Partition, counters: &ParamCounters) -> Vec<EdgeEnds<A>> {
+/// An end point on the binary64 path: φ and u on an ellipse, an s interval on a segment.
+#[derive(Clone)]
+enum EndPoint<A> {
+    Arc(A, [A; 2]),
+    Piece(f64, f64),
+}
+
+/// φ and u over the key interval [a, b]. φ is increasing with dφ/dκ ∈ [1, 2]:
+/// φ([a, b]) ⊆ φ(a) + [0, 2(b − a)].
+fn arc_of_keys<A: Arith>(a: f64, b: f64) -> (A, [A; 2]) {
+    let phi = angle_of_key::<A>(a);
+    let phi = if a == b {
+        phi
+    } else {
+        phi.add(&A::between(0.0, (2.0 * (b - a)).next_up()))
+    };
+    (phi, unit_of_keys(a, b))
+}
+
+/// φ ∈ (−π, π) of a point of the unit circle known only as a box `u` containing it:
+/// tan(φ/2) = s/(1 + c) where the box's midpoint has c ≥ 0, cot(φ/2) = s/(1 − c) otherwise
+/// (both denominators ≥ 1 there), the latter giving φ = ±π − 2 atan(cot(φ/2)) with the sign of
+/// sin φ. `None` where that sign is not certified (φ within the box of ±π).
+fn angle_of_unit<A: Arith>(u: &[A; 2]) -> Option<A> {
+    let one = A::exact(1.0);
+    let [c, s] = u;
+    if c.lo() + c.hi() >= 0.0 {
+        let den = one.add(c);
+        return (den.lo() > 0.0).then(|| atan(&s.div(&den)).scale(2.0));
+    }
+    let den = one.sub(c);
+    if den.lo() <= 0.0 {
+        return None;
+    }
+    let half = atan(&s.div(&den)).scale(2.0);
+    if s.lo() > 0.0 {
+        Some(A::pi().sub(&half))
+    } else if s.hi() < 0.0 {
+        Some(A::pi().neg().sub(&half))
+    } else {
+        None
+    }
+}
+
+/// A derived u is used when its box is at most this wide (as a tightened one is, a few ulps);
+/// a wider one (a thin ellipse, a far centre) gives way to the sign test.
+const DERIVED_WIDTH: f64 = 64.0 * f64::EPSILON;
+
+/// The binary64 path, for the sub-arcs marked in `read` (`None` for the others): the kernel's
+/// key enclosures tightened by [`tighten`]; at a vertex of exactly two ellipses only on the
+/// first to reach it (the smaller; curves go by size), the other's u then derived from the
+/// enclosed point by [`vertices::unit_on`](super::vertices::unit_on) and its φ by
+/// `angle_of_unit` (proofs/enclosures.md §3).
+pub fn edge_ends<A: Arith>(
+    p: &Partition,
+    read: &[bool],
+    counters: &ParamCounters,
+) -> Vec<Option<EdgeEnds<A>>> {
+    let arr = &p.arrangement;
+    let mut by_size: Vec<(f64, usize)> = (arr.curves.iter().enumerate())
+        .map(|(c, curve)| match &curve.curve {
+            // |det M| = ab: small ellipses first.
+            Curve::Ellipse(e) => (e.det().abs(), c),
+            Curve::Segment(_) => (0.0, c),
+        })
+        .collect();
+    by_size.sort_unstable_by(|a, b| a.0.total_cmp(&b.0).then(a.1.cmp(&b.1)));
+    let order: Vec<usize> = by_size.into_iter().map(|(_, c)| c).collect();
+    let two_ellipses = |v: usize| {
+        let through = &arr.vertices[v].passages;
+        through.len() == 2
+            && through
+                .iter()
+                .all(|w| matches!(arr.curves[w.curve].curve, Curve::Ellipse(_)))
+    };
+    // Per vertex of two ellipses: the first one's centre and the enclosed point minus it.
+    let mut found: Vec<Option<([f64; 2], [A; 2])>> = vec![None; arr.vertices.len()];
     edge_ends_with(
         p,
-        |param, guess| tighten(param, guess, counters),
-        |&(a, b)| {
-            // φ is increasing with dφ/dκ ∈ [1, 2]: φ([a, b]) ⊆ φ(a) + [0, 2(b − a)].
-            let phi = angle_of_key::<A>(a);
-            let phi = if a == b {
-                phi
-            } else {
-                phi.add(&A::between(0.0, (2.0 * (b - a)).next_up()))
+        read,
+        &order,
+        |param, guess, vertex, c| {
+            let Curve::Ellipse(e) = &arr.curves[c].curve else {
+                let (a, b) = tighten(param, guess, counters);
+                return EndPoint::Piece(a, b);
             };
-            (phi, unit_of_keys(a, b))
+            let shared = vertex.filter(|&v| two_ellipses(v));
+            if let Some((from, x)) = shared.and_then(|v| found[v].as_ref()) {
+                let u = unit_on(e, *from, x);
+                if u.iter().all(|x| x.width() <= DERIVED_WIDTH)
+                    && let Some(phi) = angle_of_unit(&u)
+                {
+                    counters.derived.fetch_add(1, Ordering::Relaxed);
+                    return EndPoint::Arc(phi, u);
+                }
+            }
+            let (a, b) = tighten(param, guess, counters);
+            let (phi, u) = arc_of_keys(a, b);
+            if let Some(v) = shared
+                && found[v].is_none()
+            {
+                found[v] = Some((e.center(), mat_vec(&e.matrix(), &u)));
+            }
+            EndPoint::Arc(phi, u)
         },
-        |&(a, b), seg| segment_point(seg, &A::between(a, b)),
+        |q| match q {
+            EndPoint::Arc(phi, u) => (phi.clone(), u.clone()),
+            EndPoint::Piece(..) => unreachable!("an ellipse's end point"),
+        },
+        |q, seg| match q {
+            EndPoint::Piece(a, b) => segment_point(seg, &A::between(*a, *b)),
+            EndPoint::Arc(..) => unreachable!("a segment's end point"),
+        },
     )
 }
 
 /// The reference path: every parameter from the kernel's exact root isolation refined to
 /// 2^−`bits` (t = tan(φ/2) on an ellipse), φ = 2 atan t and u = ((1 − t²), 2t)/(1 + t²) —
 /// no key, no sign test, shared with the binary64 path only in the arc formulas.
-pub fn edge_ends_exact<A: Arith + FromRationals>(p: &Partition, bits: u32) -> Vec<EdgeEnds<A>> {
+pub fn edge_ends_exact<A: Arith + FromRationals>(
+    p: &Partition,
+    bits: u32,
+) -> Vec<Option<EdgeEnds<A>>> {
+    let curves: Vec<usize> = (0..p.arrangement.curves.len()).collect();
     edge_ends_with(
         p,
-        |param, _| param.exact_enclosure(bits),
+        &vec![true; p.arrangement.edges.len()],
+        &curves,
+        |param, _, _, _| param.exact_enclosure(bits),
         |t| match t {
             None => (A::pi(), [A::exact(-1.0), A::exact(0.0)]),
             Some((lo, hi)) => {
@@ -236,7 +389,7 @@ impl<const B: u32> FromRationals for super::Big<B> {
 /// partition's own [`Partition::reference`] keeps the terms small).
 pub fn areas<A: Arith>(
     p: &Partition,
-    ends: &[EdgeEnds<A>],
+    ends: &[Option<EdgeEnds<A>>],
     about: &dyn Fn(Label) -> [f64; 2],
 ) -> Areas<A> {
     let arr = &p.arrangement;
@@ -250,7 +403,7 @@ pub fn areas<A: Arith>(
         }
         let ed = &arr.edges[e];
         let [vl, vr] = match (&arr.curves[ed.curve].curve, &ends[e]) {
-            (Curve::Ellipse(el), EdgeEnds::Arc { phi, u }) => {
+            (Curve::Ellipse(el), Some(EdgeEnds::Arc { phi, u })) => {
                 let du = [u[1][0].sub(&u[0][0]), u[1][1].sub(&u[0][1])];
                 let chord = mat_vec(&el.matrix(), &du);
                 let sweep = det::<A>(el).mul(&phi[1].sub(&phi[0]));
@@ -259,7 +412,7 @@ pub fn areas<A: Arith>(
                     cross(&c, &chord).add(&sweep).scale(0.5)
                 })
             }
-            (Curve::Segment(_), EdgeEnds::Piece { points }) => {
+            (Curve::Segment(_), Some(EdgeEnds::Piece { points })) => {
                 let o = about(l);
                 let rel = |q: &[A; 2]| [0, 1].map(|k| q[k].sub(&A::exact(o[k])));
                 [
@@ -267,7 +420,9 @@ pub fn areas<A: Arith>(
                     A::exact(0.0),
                 ]
             }
-            _ => unreachable!("sub-arc {e}: ends of the wrong kind"),
+            _ => {
+                unreachable!("sub-arc {e}: read, so its ends are enclosed and of its curve's kind")
+            }
         };
         debug_assert!(ed.placement != Placement::Outside || l == Label::Outside);
         for (label, v, plus) in [(l, vl, true), (r, vr, false)] {

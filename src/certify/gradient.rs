@@ -159,7 +159,7 @@ pub(crate) fn sub_arc_gain<A: Arith>(p: &Partition, q: &[A], i: usize, ed: usize
 pub fn gradients<A: Arith>(
     p: &Partition,
     swarm: &Swarm,
-    ends: &[EdgeEnds<A>],
+    ends: &[Option<EdgeEnds<A>>],
     areas: &Areas<A>,
     q: &[A],
     rho: f64,
@@ -196,8 +196,8 @@ pub fn gradients<A: Arith>(
                 if gain.hi() <= 0.0 {
                     continue;
                 }
-                let EdgeEnds::Arc { phi, u } = &ends[ed] else {
-                    unreachable!("an ellipse's sub-arc")
+                let Some(EdgeEnds::Arc { phi, u }) = &ends[ed] else {
+                    unreachable!("a read sub-arc of an ellipse has its ends")
                 };
                 let ([c1, s1], [c2, s2]) = (&u[0], &u[1]);
                 let d = phi[1].sub(&phi[0]);

@@ -48,9 +48,9 @@ pub struct Enclosures {
     /// `[lo, hi]`; `None` where not certified (a non-constant density, identical footprints, a
     /// region appearing at r = minor semi-axis).
     pub gradient: Vec<Option<GradientBounds>>,
-    /// How the parameter enclosures were obtained: `[tight, sign, exact]`
+    /// How the parameter enclosures were obtained: `[tight, sign, exact, derived]`
     /// ([`vertices::ParamCounters`]).
-    pub params: [u64; 3],
+    pub params: [u64; 4],
 }
 
 /// One agent's derivative enclosures.
@@ -117,7 +117,8 @@ pub fn enclose_with<A: Arith>(
     swarm: Option<&Swarm>,
 ) -> Enclosures {
     let counters = vertices::ParamCounters::default();
-    let ends = areas::edge_ends::<A>(p, &counters);
+    let read = areas::read_sub_arcs(p, q);
+    let ends = areas::edge_ends::<A>(p, &read, &counters);
     let a = areas::areas(p, &ends, &|l| p.reference(l));
     let h = rho.map(|r| bounds(&areas::objective(p, &a, q, r)));
     let gradient = match (rho, swarm) {

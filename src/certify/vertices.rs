@@ -18,13 +18,27 @@ pub struct ParamCounters {
     pub sign: AtomicU64,
     /// The sign test failed (tangency, or too shallow a crossing): the exact root isolation.
     pub exact: AtomicU64,
+    /// Derived from the point enclosed on the other ellipse through the vertex ([`unit_on`]).
+    pub derived: AtomicU64,
 }
 
 impl ParamCounters {
-    /// `(tight, sign, exact)`.
-    pub fn get(&self) -> [u64; 3] {
-        [&self.tight, &self.sign, &self.exact].map(|c| c.load(Ordering::Relaxed))
+    /// `(tight, sign, exact, derived)`.
+    pub fn get(&self) -> [u64; 4] {
+        [&self.tight, &self.sign, &self.exact, &self.derived].map(|c| c.load(Ordering::Relaxed))
     }
+}
+
+/// u = M⁻¹(X − c) on ellipse `on` (centre c, matrix M) at the point X = `from` + `x`, `x`
+/// enclosed: an enclosure of (cos φ, sin φ) at X's parameter when X lies on `on`, as
+/// adj(M)·((from − c) + x)/det M (proofs/enclosures.md §3).
+pub(crate) fn unit_on<A: Arith>(on: &Ellipse, from: [f64; 2], x: &[A; 2]) -> [A; 2] {
+    let g = sub_points::<A>(from, on.center());
+    let d = [g[0].add(&x[0]), g[1].add(&x[1])];
+    let m = on.matrix();
+    let adj = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
+    let det = det::<A>(on);
+    mat_vec(&adj, &d).map(|v| v.div(&det))
 }
 
 /// Enclosures this wide (absolute, in key or s units) or less are used as they are.

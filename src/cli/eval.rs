@@ -68,9 +68,9 @@ pub struct EvalReport {
     /// With `--certify`: an interval containing the exact |O|.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub neutral_area_enclosure: Option<[f64; 2]>,
-    /// With `--certify`: how the vertex parameters were enclosed, `[tight, sign, exact]`.
+    /// With `--certify`: how the vertex parameters were enclosed, `[tight, sign, exact, derived]`.
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub enclosure_paths: Option<[u64; 3]>,
+    pub enclosure_paths: Option<[u64; 4]>,
 }
 
 /// One agent's model values, cell, gradient and neighbours.
