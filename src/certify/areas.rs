@@ -61,7 +61,7 @@ fn unit_of_chart<A: Arith>(w_lo: f64, w_hi: f64, sign: f64) -> [A; 2] {
 /// u(κ) over the key interval [a, b], split where it crosses a chart boundary (|κ| = 1; both
 /// charts give u = (0, ±1) there). w = 2 − κ on [1, 2] and −2 − κ on [−2, −1] are exact
 /// (Sterbenz's lemma), and decrease with κ.
-fn unit_of_keys<A: Arith>(a: f64, b: f64) -> [A; 2] {
+pub(crate) fn unit_of_keys<A: Arith>(a: f64, b: f64) -> [A; 2] {
     // [a, b] cut at the chart boundaries inside it: at most three pieces.
     let mut cuts = [a; 4];
     let mut n = 1;
@@ -486,4 +486,47 @@ pub fn objective<A: Arith>(p: &Partition, a: &Areas<A>, q: &[A], rho: f64) -> A 
         h = h.add(&area.mul(f));
     }
     h.mul(&A::exact(rho))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::certify::elementary::sin_cos;
+    use crate::certify::{Ball, Big};
+
+    /// (cos φ, sin φ) of an exact φ as balls: binary64 bounds of 256-bit enclosures.
+    fn unit_at(phi: f64) -> [Ball; 2] {
+        let (s, c) = sin_cos(&Big::<256>::exact(phi));
+        [c, s].map(|x| Ball::between(x.lo(), x.hi()))
+    }
+
+    #[test]
+    fn angle_of_unit_contains_the_angle_in_every_chart() {
+        let pi = std::f64::consts::PI;
+        let mut phis: Vec<f64> = (-63..=63).map(|k| k as f64 * pi / 64.0).collect();
+        // Near the chart boundaries (c = 0) and near ±π, where the sign of sin decides.
+        phis.extend([
+            0.5 * pi,
+            -0.5 * pi,
+            pi - 1e-9,
+            -pi + 1e-9,
+            pi - 1e-3,
+            -pi + 1e-3,
+        ]);
+        for phi in phis {
+            let got = angle_of_unit(&unit_at(phi)).expect("sin φ is certified away from ±π");
+            assert!(got.lo() <= phi && phi <= got.hi(), "{phi}: {got:?}");
+            assert!(got.width() < 1e-14, "{phi}: {got:?}");
+        }
+    }
+
+    #[test]
+    fn angle_of_unit_declines_at_plus_minus_pi() {
+        // sin π is not certified positive or negative by a box around (−1, 0).
+        let u = [
+            Ball::between(-1.0, (-1.0f64).next_up()),
+            Ball::between(-1e-300, 1e-300),
+        ];
+        assert!(angle_of_unit(&u).is_none());
+    }
 }

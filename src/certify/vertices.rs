@@ -290,6 +290,26 @@ mod tests {
     }
 
     #[test]
+    fn unit_on_the_other_circle_contains_the_common_point() {
+        // The unit circle at 0 and at (1, 0) meet at (1/2, ±√3/2): u = (−1/2, ±√3/2) on the second.
+        let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
+        let b = Ellipse::from_axes([1.0, 0.0], 1.0, 1.0, 0.0).unwrap();
+        let (keys, _) = tightened_against(1.0, 1.0);
+        for (key, (lo, hi)) in keys {
+            let ua = crate::certify::areas::unit_of_keys::<Ball>(lo, hi);
+            let ub = unit_on(&b, a.center(), &mat_vec(&a.matrix(), &ua));
+            assert!(ub[0].lo() <= -0.5 && -0.5 <= ub[0].hi(), "{ub:?}");
+            let s = ub[1].square();
+            assert!(
+                s.lo() <= 0.75
+                    && 0.75 <= s.hi()
+                    && (ub[1].lo() + ub[1].hi()).signum() == key.signum()
+            );
+            assert!(ub.iter().all(|x| x.width() < 64.0 * f64::EPSILON), "{ub:?}");
+        }
+    }
+
+    #[test]
     fn a_tangency_goes_to_the_exact_path() {
         let (keys, signs) = tightened_against(3.0, 2.0);
         assert!(!keys.is_empty());
