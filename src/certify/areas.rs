@@ -7,7 +7,7 @@ use super::interval::Arith;
 use super::vertices::{ParamCounters, chart, cross, det, mat_vec, sub_points, tighten, unit_on};
 use crate::arrangement::Placement;
 use crate::coverage::{Label, Partition};
-use crate::kernel::{Curve, Param, angle_to_key};
+use crate::kernel::{Curve, Param};
 use rug::Rational;
 use std::sync::atomic::Ordering;
 
@@ -143,7 +143,7 @@ fn edge_ends_with<A: Arith, P: Clone>(
                     let ed = &arr.edges[edges[k]];
                     let [from, _] = arr.end_params(edges[k]);
                     let guess = if ellipse {
-                        angle_to_key(ed.start)
+                        key_of_unit(ed.cos_sin[0])
                     } else {
                         ed.start
                     };
@@ -195,6 +195,18 @@ fn edge_ends_with<A: Arith, P: Clone>(
         }
     }
     out
+}
+
+/// The key of the point (c, s) of the unit circle, in `f64`: s/(1 + c) where c ≥ 0, else
+/// ±2 − s/(1 − c) (tan(φ/2) and cot(φ/2) with denominators ≥ 1): a guess a few ulps from the
+/// key of `f64`-accurate (cos φ, sin φ), closer than tan(φ/2) of a rounded φ.
+fn key_of_unit([c, s]: [f64; 2]) -> f64 {
+    if c >= 0.0 {
+        s / (1.0 + c)
+    } else {
+        let w = s / (1.0 - c);
+        if s >= 0.0 { 2.0 - w } else { -2.0 - w }
+    }
 }
 
 /// The sub-arcs the areas and the gradient read: those with different labels on their two

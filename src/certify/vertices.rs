@@ -43,6 +43,10 @@ pub(crate) fn unit_on<A: Arith>(on: &Ellipse, from: [f64; 2], x: &[A; 2]) -> [A;
 
 /// Enclosures this wide (absolute, in key or s units) or less are used as they are.
 const TIGHT: f64 = 16.0 * f64::EPSILON;
+/// The sign test's first half-width about the guess. Within 2ε of a root the form's value is
+/// mostly at the ball's rounding level (70 % of first tries failed at 100 agents); at 8ε
+/// nine in ten succeed, and the interval, 16ε, is what the retries reached before.
+const FIRST_STEP: f64 = 8.0 * f64::EPSILON;
 
 /// The sign of the implicit form of `other` at the point of `on` at key (ellipse) or s
 /// (segment) `x`, an `f64` read exactly; `None` when the interval evaluation cannot tell.
@@ -212,7 +216,7 @@ pub fn tighten(p: &Param, guess: f64, counters: &ParamCounters) -> (f64, f64) {
     };
     let form = Form::new(&on, &other);
     let sign = |x: f64| sign_at(&form, x);
-    let mut step = 2.0 * f64::EPSILON;
+    let mut step = FIRST_STEP;
     for _ in 0..16 {
         let (a, b) = ((g - step).max(lo), (g + step).min(hi));
         // b is tried only when a's sign is certified.
