@@ -29,7 +29,8 @@ pub struct Timing {
     pub seconds: f64,
 }
 
-/// The certified step against the plain one on one workload, timed in the same run.
+/// The certified step against the plain one on one workload, timed alternately in the same run
+/// ([`median_seconds_alternated`]).
 #[derive(Debug, Clone, Serialize)]
 pub struct CertifiedTiming {
     /// Number of agents.
@@ -97,6 +98,32 @@ pub fn median_seconds(reps: usize, min_seconds: f64, mut f: impl FnMut()) -> f64
     times[times.len() / 2]
 }
 
+/// The medians of `reps` timings each of `f` and `g`, run alternately (at least once each and
+/// `min_seconds` in all) so that a drifting load weighs on both alike.
+pub fn median_seconds_alternated(
+    reps: usize,
+    min_seconds: f64,
+    mut f: impl FnMut(),
+    mut g: impl FnMut(),
+) -> [f64; 2] {
+    let mut times = [Vec::new(), Vec::new()];
+    let start = Instant::now();
+    while times[0].len() < reps.max(1) || start.elapsed().as_secs_f64() < min_seconds {
+        for (k, run) in [&mut f as &mut dyn FnMut(), &mut g].into_iter().enumerate() {
+            let t = Instant::now();
+            run();
+            times[k].push(t.elapsed().as_secs_f64());
+        }
+        if times[0].len() >= 10_000 {
+            break;
+        }
+    }
+    times.map(|mut t| {
+        t.sort_by(f64::total_cmp);
+        t[t.len() / 2]
+    })
+}
+
 /// One control step as the simulator takes it (`sim::View`: the visible step on crowded swarms
 /// under the exact law, proofs/partition.md §7b, else the partition), H and the gradient.
 pub fn step(swarm: &Swarm) -> f64 {
@@ -125,14 +152,20 @@ pub fn certified_steps(case_studies: &[(String, Swarm)]) -> Vec<CertifiedTiming>
         .iter()
         .map(|s| {
             let reps = if s.agents.len() >= 1000 { 5 } else { 15 };
+            let [plain_seconds, seconds] = median_seconds_alternated(
+                reps,
+                0.6,
+                || {
+                    black_box(step(s));
+                },
+                || {
+                    black_box(certified_step(s));
+                },
+            );
             CertifiedTiming {
                 n: s.agents.len(),
-                plain_seconds: median_seconds(reps, 0.3, || {
-                    black_box(step(s));
-                }),
-                seconds: median_seconds(reps, 0.3, || {
-                    black_box(certified_step(s));
-                }),
+                seconds,
+                plain_seconds,
             }
         })
         .collect()
