@@ -1,9 +1,9 @@
 //! [`Ball`]: binary64 midpoint–radius arithmetic, the fast [`Arith`] of the certified step.
 //! A value is a midpoint v and a radius r with |X − v| ≤ r; each operation computes v in round
 //! to nearest and bounds the new radius from the operands' radii and the rounding of v (the
-//! exact TwoSum error for sums, half an ulp of v otherwise, the smallest subnormal below the
-//! normal range), every term of the bound rounded upward
-//! (proofs/enclosures.md §1).
+//! exact TwoSum error for sums, half an ulp of v otherwise, the radius floor below the normal
+//! range): the radius terms are computed in round to nearest and their sum is multiplied once
+//! by 1 + k·2⁻⁵³, k covering every rounding of the radius computation (proofs/enclosures.md §1).
 
 use super::interval::Arith;
 
@@ -43,22 +43,15 @@ fn down(x: f64) -> f64 {
     x.next_down()
 }
 
-/// An upper bound of the rounding error of a round-to-nearest result `v`: half the gap to the
-/// next float away from 0 (exact: a power of two), or the smallest subnormal in the subnormal
-/// range (where half of it would round to 0).
+/// An upper bound of the rounding error of a round-to-nearest result `v`, at least
+/// `RADIUS_FLOOR`: half the gap to the next float away from 0 (exact: a power of two), raised to
+/// the floor (which covers the subnormal range's 2⁻¹⁰⁷⁵).
 #[inline]
 fn ulp(v: f64) -> f64 {
-    let a = v.abs();
-    if a >= 1e-290 {
-        // |v| ∈ [2^e, 2^(e+1)) (or not finite): the gap is 2^(e−52), and 2^e is v's bit
-        // pattern with the sign and fraction cleared; times 2⁻⁵³ exactly (e ≥ −964 keeps it
-        // normal). An infinite v gives +∞.
-        f64::from_bits(a.to_bits() & EXPONENT) * HALF_EPSILON
-    } else {
-        // Below the normal range the error is at most 2⁻¹⁰⁷⁵; RADIUS_FLOOR bounds it and keeps
-        // subnormals out of the radius arithmetic.
-        RADIUS_FLOOR
-    }
+    // |v| ∈ [2^e, 2^(e+1)) (or not finite): the gap is 2^(e−52), and 2^e is v's bit pattern with
+    // the sign and fraction cleared; times 2⁻⁵³ it is exact while e ≥ −1021 (and far below the
+    // floor otherwise). An infinite v gives +∞.
+    (f64::from_bits(v.to_bits() & EXPONENT) * HALF_EPSILON).max(RADIUS_FLOOR)
 }
 
 /// The exponent field of a binary64.
@@ -66,34 +59,14 @@ const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
 /// 2⁻⁵³.
 const HALF_EPSILON: f64 = f64::EPSILON / 2.0;
 
-/// a + b and an upper bound of its rounding error: Knuth's TwoSum error, exact unless the sum
-/// overflows (then the ball is unbounded anyway).
-#[inline]
-fn sum(a: f64, b: f64) -> (f64, f64) {
-    let s = a + b;
-    let bb = s - a;
-    let e = (a - (s - bb)) + (b - bb);
-    (
-        s,
-        if e.is_finite() {
-            e.abs()
-        } else {
-            f64::INFINITY
-        },
-    )
-}
-
-/// `a + b` rounded up (for non-negative radii).
-#[inline]
-fn add_up(a: f64, b: f64) -> f64 {
-    up(a + b)
-}
-
-/// `a · b` rounded up (a, b ≥ 0).
-#[inline]
-fn mul_up(a: f64, b: f64) -> f64 {
-    up(a * b)
-}
+/// The factors that round a radius up once (proofs/enclosures.md §1): a bound T + ulp(v) of
+/// non-negative terms computed in round to nearest through at most j roundings, times
+/// 1 + k·2⁻⁵³ with k ≥ j + 4, is at least the exact bound (the slack covers underflow, as
+/// ulp(v) ≥ `RADIUS_FLOOR`). Products (j = 4) and squares (j = 3): k = 8; quotients (j = 6):
+/// k = 16; sums, which have no ulp term and two roundings: k = 4.
+const GROW_SUM: f64 = 1.0 + 4.0 * HALF_EPSILON;
+const GROW_MUL: f64 = 1.0 + 8.0 * HALF_EPSILON;
+const GROW_DIV: f64 = 1.0 + 16.0 * HALF_EPSILON;
 
 /// Radii are kept at or above this (when not 0): subnormal radii (and products of two tiny
 /// radii) would make every later operation take the processor's slow path, and a radius of
@@ -114,30 +87,48 @@ impl Ball {
         }
     }
 
-    /// self + (b ± r_b): TwoSum gives the exact error e of v = fl(a + b), so two exact
-    /// operands give the radius |e| itself.
+    /// `v ± r` for a radius that includes ulp(v) (so an infinite v has r = +∞): the whole line
+    /// unless r is finite (NaN, from 0·∞, included).
     #[inline]
-    fn plus(&self, b: f64, rb: f64) -> Ball {
-        let (v, e) = sum(self.v, b);
-        if self.r == 0.0 && rb == 0.0 {
-            Ball::of(v, e)
+    fn rounded(v: f64, r: f64) -> Ball {
+        if r < f64::INFINITY {
+            Ball { v, r }
         } else {
-            Ball::of(v, add_up(add_up(self.r, rb), e))
+            ENTIRE
         }
     }
 
-    /// Whether this is exactly 0.
+    /// self + (b ± r_b): TwoSum gives the exact error e of v = fl(a + b) (NaN if the sum
+    /// overflows), so two exact operands give a radius of |e| (times 1 + 2⁻⁵¹) and 0 for an
+    /// exact sum; a non-zero radius below the floor is raised to it.
     #[inline]
-    fn is_zero(&self) -> bool {
-        self.v == 0.0 && self.r == 0.0
+    fn plus(&self, b: f64, rb: f64) -> Ball {
+        let a = self.v;
+        let v = a + b;
+        let bb = v - a;
+        let e = (a - (v - bb)) + (b - bb);
+        let r = ((self.r + rb) + e.abs()) * GROW_SUM;
+        if r < f64::INFINITY {
+            Ball {
+                v,
+                // r·2⁶⁰⁰ is 0 for r = 0 and above the floor for any other r.
+                r: r.max(RADIUS_FLOOR.min(r * TWO_600)),
+            }
+        } else {
+            ENTIRE
+        }
     }
 }
+
+/// 2⁶⁰⁰.
+const TWO_600: f64 = f64::from_bits((1023 + 600) << 52);
 
 impl Arith for Ball {
     #[inline]
     fn exact(v: f64) -> Self {
         Ball { v, r: 0.0 }
     }
+    #[inline]
     fn between(lo: f64, hi: f64) -> Self {
         if lo == hi {
             return Ball::exact(lo);
@@ -146,6 +137,7 @@ impl Arith for Ball {
         // hi − v and v − lo rounded up bound the exact distances.
         Ball::of(v, up(hi - v).max(up(v - lo)))
     }
+    #[inline]
     fn lo(&self) -> f64 {
         if self.r == 0.0 {
             self.v
@@ -153,6 +145,7 @@ impl Arith for Ball {
             down(self.v - self.r)
         }
     }
+    #[inline]
     fn hi(&self) -> f64 {
         if self.r == 0.0 {
             self.v
@@ -170,41 +163,29 @@ impl Arith for Ball {
     }
     #[inline]
     fn mul(&self, o: &Self) -> Self {
-        if self.is_zero() || o.is_zero() {
+        // |a| + r_a is 0 exactly when a ± r_a is an exact 0 (a sum of non-negative floats).
+        if (self.v.abs() + self.r).min(o.v.abs() + o.r) == 0.0 {
             return Ball::exact(0.0);
         }
-        // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v); the terms with an exact
-        // factor (a radius 0) are 0.
+        // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v); a term with an exact factor
+        // (a radius 0) is computed as an exact 0.
         let v = self.v * o.v;
-        let spread = match (self.r == 0.0, o.r == 0.0) {
-            (true, true) => 0.0,
-            (true, false) => mul_up(self.v.abs(), o.r),
-            (false, true) => mul_up(o.v.abs(), self.r),
-            (false, false) => add_up(
-                mul_up(self.r, o.r),
-                add_up(mul_up(self.v.abs(), o.r), mul_up(o.v.abs(), self.r)),
-            ),
-        };
-        let r = if spread == 0.0 {
-            ulp(v)
-        } else {
-            add_up(spread, ulp(v))
-        };
-        Ball::of(v, r)
+        let spread = (self.v.abs() * o.r + o.v.abs() * self.r) + self.r * o.r;
+        Ball::rounded(v, (spread + ulp(v)) * GROW_MUL)
     }
     #[inline]
     fn div(&self, o: &Self) -> Self {
-        let den = down(o.v.abs() - o.r);
-        // NaN counts as not positive.
-        if den.is_nan() || den <= 0.0 {
+        // fl(|b| − r_b) > 0 exactly when |b| − r_b > 0; NaN counts as not positive.
+        let den = o.v.abs() - o.r;
+        if !(den > 0.0) {
             return ENTIRE;
         }
         // X/Y − a/b = ((X − a)b − a(Y − b))/(Yb), |Y| ≥ |b| − r_b: at most
-        // (r_a + |a/b|·r_b)/(|b| − r_b); then the rounding of v = fl(a/b).
+        // (r_a + |a/b|·r_b)/(|b| − r_b), |a/b| ≤ |v| + ulp(v); then the rounding of v = fl(a/b).
         let v = self.v / o.v;
-        let ratio = add_up(v.abs(), ulp(v));
-        let num = add_up(self.r, mul_up(ratio, o.r));
-        Ball::of(v, add_up(up(num / den), ulp(v)))
+        let h = ulp(v);
+        let num = self.r + (v.abs() + h) * o.r;
+        Ball::rounded(v, (num / den + h) * GROW_DIV)
     }
     fn sqrt(&self) -> Self {
         let hi = self.hi();
@@ -215,11 +196,12 @@ impl Arith for Ball {
         // √ is monotone and correctly rounded.
         Ball::between(down(lo.sqrt()).max(0.0), up(hi.sqrt()))
     }
+    #[inline]
     fn hull(&self, o: &Self) -> Self {
         Ball::between(self.lo().min(o.lo()), self.hi().max(o.hi()))
     }
     fn widen(&self, r: f64) -> Self {
-        Ball::of(self.v, add_up(self.r, r))
+        Ball::of(self.v, up(self.r + r))
     }
     fn pi() -> Self {
         // f64 π < π < next_up(f64 π).
@@ -248,21 +230,13 @@ impl Arith for Ball {
             self.mul(&Ball::exact(n))
         }
     }
-    /// X² with |X − a| ≤ r: X² − a² = (X − a)² + 2a(X − a), so r² + 2|a|·r bounds it (the
-    /// product's bound with both operands the same), plus the rounding of a²; a ball reaching
-    /// below 0 is cut to [0, hi].
+    /// X² with |X − a| ≤ r: X² − a² = (X − a)² + 2a(X − a), so r(r + 2|a|) bounds it, plus the
+    /// rounding of a²; a ball reaching below 0 is cut to [0, hi].
     #[inline]
     fn square(&self) -> Self {
         let v = self.v * self.v;
-        let r = if self.r == 0.0 {
-            ulp(v)
-        } else {
-            add_up(
-                add_up(mul_up(self.r, self.r), mul_up(2.0 * self.v.abs(), self.r)),
-                ulp(v),
-            )
-        };
-        let b = Ball::of(v, r);
+        let spread = self.r * (self.r + 2.0 * self.v.abs());
+        let b = Ball::rounded(v, (spread + ulp(v)) * GROW_MUL);
         if b.r > b.v {
             Ball::between(0.0, b.hi())
         } else {
@@ -356,5 +330,116 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Every invariant of a result: no NaN, a radius 0, ≥ the floor or the whole line, and the
+    /// exact value `want` inside whenever the bounds are finite.
+    fn sound(got: Ball, want: &Rational, what: &str) {
+        assert!(!got.v.is_nan() && !got.r.is_nan(), "{what}: {got:?}");
+        if !got.r.is_finite() {
+            assert_eq!(got, ENTIRE, "{what}");
+            return;
+        }
+        assert!(got.v.is_finite() && got.r >= 0.0, "{what}: {got:?}");
+        assert!(got.r == 0.0 || got.r >= RADIUS_FLOOR, "{what}: {got:?}");
+        if got.lo().is_finite() && got.hi().is_finite() {
+            assert!(contains(&got, want), "{what}: {got:?} ∌ {want}");
+        }
+    }
+
+    #[test]
+    fn subnormal_huge_and_floor_operands_contain_the_exact_results() {
+        let tiny = f64::from_bits(1);
+        let vals = [
+            0.0,
+            tiny,
+            -3.0 * tiny,
+            f64::MIN_POSITIVE,
+            -1.5 * f64::MIN_POSITIVE,
+            2.5e-300,
+            RADIUS_FLOOR,
+            -7e-140,
+            1.0 / 3.0,
+            -1.0,
+            12345.678,
+            3e150,
+            -1e300,
+            f64::MAX / 3.0,
+            f64::MAX,
+        ];
+        let radii = |a: f64| {
+            [
+                0.0,
+                RADIUS_FLOOR,
+                3.0 * RADIUS_FLOOR,
+                a.abs() * 1e-12,
+                a.abs() * 0.75,
+                1.0,
+                1e300,
+            ]
+        };
+        let q = |x: f64| Rational::from_f64(x).unwrap();
+        for &a in &vals {
+            for &b in &vals {
+                for ra in radii(a) {
+                    for rb in radii(b) {
+                        let (x, y) = (Ball::of(a, ra), Ball::of(b, rb));
+                        // Members at both ends of both balls.
+                        for (sx, sy) in [(1, 1), (1, -1), (-1, 1), (-1, -1)] {
+                            let xa = q(a) + q(x.r) * sx;
+                            let yb = q(b) + q(y.r) * sy;
+                            let what = format!("{a:e}±{:e} {b:e}±{:e}", x.r, y.r);
+                            sound(x.add(&y), &Rational::from(&xa + &yb), &format!("+ {what}"));
+                            sound(x.sub(&y), &Rational::from(&xa - &yb), &format!("- {what}"));
+                            sound(x.mul(&y), &Rational::from(&xa * &yb), &format!("· {what}"));
+                            sound(x.square(), &Rational::from(&xa * &xa), &format!("² {what}"));
+                            if yb != 0 {
+                                let quot = Rational::from(&xa / &yb);
+                                sound(x.div(&y), &quot, &format!("/ {what}"));
+                            }
+                        }
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn exact_operands_keep_the_rounding_error_only() {
+        let vals = [1.0, -3.0, 0.1, 1.0 / 3.0, 2f64.powi(-1000), 1e-310, 7e300];
+        let q = |x: f64| Rational::from_f64(x).unwrap();
+        for &a in &vals {
+            let (x, zero) = (Ball::exact(a), Ball::exact(0.0));
+            // An exact 0 times anything (even the whole line) is an exact 0; 0 + a is exact.
+            assert_eq!(x.mul(&zero), zero);
+            assert_eq!(zero.mul(&x), zero);
+            assert_eq!(ENTIRE.mul(&zero), zero);
+            assert_eq!(x.add(&zero), x);
+            assert_eq!(x.sub(&x), zero);
+            for &b in &vals {
+                let y = Ball::exact(b);
+                // A sum's radius is its exact TwoSum error (0 for an exact sum) within 2⁻⁵⁰,
+                // raised to the floor.
+                let s = x.add(&y);
+                let e = (q(a) + q(b) - q(s.v)).abs();
+                if s.r.is_finite() {
+                    assert!(q(s.r) >= e, "{a} + {b}");
+                    let bound = e.to_f64().max(RADIUS_FLOOR) * (1.0 + 4.0 * f64::EPSILON);
+                    assert!(s.r <= bound || e == 0 && s.r == 0.0, "{a} + {b}: {s:?}");
+                }
+                // A product's and a quotient's radius is half an ulp of v (within 2⁻⁴⁹), at
+                // least the floor.
+                for (got, what) in [(x.mul(&y), "·"), (x.div(&y), "/")] {
+                    if got.r.is_finite() && got.v != 0.0 {
+                        let half_ulp = (got.v.abs().next_up() - got.v.abs()) / 2.0;
+                        let bound = half_ulp.max(RADIUS_FLOOR) * (1.0 + 8.0 * f64::EPSILON);
+                        assert!(got.r <= bound, "{a} {what} {b}: {got:?}");
+                    }
+                }
+            }
+        }
+        assert_eq!(Ball::exact(1.0).add(&Ball::exact(2.0)), Ball::exact(3.0));
+        let third = Ball::exact(1.0).div(&Ball::exact(3.0));
+        assert!(third.r > 0.0 && third.r < 1e-16);
     }
 }
