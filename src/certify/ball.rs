@@ -163,8 +163,10 @@ impl Arith for Ball {
     }
     #[inline]
     fn mul(&self, o: &Self) -> Self {
-        // |a| + r_a is 0 exactly when a ± r_a is an exact 0 (a sum of non-negative floats).
-        if (self.v.abs() + self.r).min(o.v.abs() + o.r) == 0.0 {
+        // |a| + r_a is 0 exactly when a ± r_a is an exact 0 (a sum of non-negative floats,
+        // never NaN: `f64::min`'s NaN handling is not needed).
+        let (za, zb) = (self.v.abs() + self.r, o.v.abs() + o.r);
+        if (if za < zb { za } else { zb }) == 0.0 {
             return Ball::exact(0.0);
         }
         // XY − v = (X − a)(Y − b) + a(Y − b) + b(X − a) + (ab − v); a term with an exact factor
