@@ -74,6 +74,9 @@ const GROW_DIV: f64 = 1.0 + 16.0 * HALF_EPSILON;
 /// get loose, still sound, balls).
 const RADIUS_FLOOR: f64 = 1e-150;
 
+/// 2⁶⁰⁰.
+const TWO_600: f64 = f64::from_bits((1023 + 600) << 52);
+
 impl Ball {
     #[inline]
     fn of(v: f64, r: f64) -> Ball {
@@ -118,10 +121,15 @@ impl Ball {
             ENTIRE
         }
     }
-}
 
-/// 2⁶⁰⁰.
-const TWO_600: f64 = f64::from_bits((1023 + 600) << 52);
+    /// [0, hi]: the square of a ball reaching below 0, out of line (rare) so that `square`
+    /// inlines.
+    #[cold]
+    #[inline(never)]
+    fn nonnegative_part(&self) -> Ball {
+        Ball::between(0.0, self.hi())
+    }
+}
 
 impl Arith for Ball {
     #[inline]
@@ -239,11 +247,7 @@ impl Arith for Ball {
         let v = self.v * self.v;
         let spread = self.r * (self.r + 2.0 * self.v.abs());
         let b = Ball::rounded(v, (spread + ulp(v)) * GROW_MUL);
-        if b.r > b.v {
-            Ball::between(0.0, b.hi())
-        } else {
-            b
-        }
+        if b.r > b.v { b.nonnegative_part() } else { b }
     }
     #[inline]
     fn neg(&self) -> Self {
