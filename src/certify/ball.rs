@@ -187,7 +187,7 @@ impl Arith for Ball {
     fn div(&self, o: &Self) -> Self {
         // fl(|b| − r_b) > 0 exactly when |b| − r_b > 0; NaN counts as not positive.
         let den = o.v.abs() - o.r;
-        if !(den > 0.0) {
+        if den.is_nan() || den <= 0.0 {
             return ENTIRE;
         }
         // X/Y − a/b = ((X − a)b − a(Y − b))/(Yb), |Y| ≥ |b| − r_b: at most
