@@ -172,7 +172,7 @@ fn edge_ends_with<A: Arith, P: Clone>(
 /// P + s·(Q − P) for s in `s`.
 fn segment_point<A: Arith>(seg: &crate::kernel::Segment, s: &A) -> [A; 2] {
     let f = sub_points::<A>(seg.end(), seg.start());
-    [0, 1].map(|k| A::exact(seg.start()[k]).add(&s.mul(&f[k])))
+    super::interval::pair(|k| A::exact(seg.start()[k]).add(&s.mul(&f[k])))
 }
 
 /// The binary64 path: the kernel's key enclosures tightened by [`tighten`].
@@ -261,7 +261,7 @@ pub fn areas<A: Arith>(
             }
             (Curve::Segment(_), EdgeEnds::Piece { points }) => {
                 let o = about(l);
-                let rel = |q: &[A; 2]| [0, 1].map(|k| q[k].sub(&A::exact(o[k])));
+                let rel = |q: &[A; 2]| super::interval::pair(|k| q[k].sub(&A::exact(o[k])));
                 [
                     cross(&rel(&points[0]), &rel(&points[1])).scale(0.5),
                     A::exact(0.0),

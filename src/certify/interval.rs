@@ -91,6 +91,12 @@ pub trait Arith: Clone + Debug + Send + Sync {
     }
 }
 
+/// `[f(0), f(1)]`: a pair of components, with `f` inlined (`[0, 1].map(f)` leaves `f` a call).
+#[inline(always)]
+pub(crate) fn pair<T>(f: impl Fn(usize) -> T) -> [T; 2] {
+    [f(0), f(1)]
+}
+
 /// A binary64 interval `[lo, hi]` with outward rounding: each bound is computed in round to
 /// nearest, then moved one ulp outward on the side where the exact error term (TwoSum, or an
 /// FMA for products, quotients and square roots) says the exact value lies, and not at all when

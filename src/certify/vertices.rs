@@ -115,12 +115,12 @@ impl<'a, A: Arith> Form<'a, A> {
                 let den = one.add(&w2);
                 let u = [one.sub(&w2).scale(sign), w.scale(2.0)];
                 let mu = mat_vec(&a.matrix(), &u);
-                let xh = [0, 1].map(|k| g[k].mul(&den).add(&mu[k]));
+                let xh = super::interval::pair(|k| g[k].mul(&den).add(&mu[k]));
                 self.target.at(&xh, Some(&den))
             }
             Curve::Segment(_) => {
                 let sx = A::exact(x);
-                let p = [0, 1].map(|k| g[k].add(&sx.mul(&self.along[k])));
+                let p = super::interval::pair(|k| g[k].add(&sx.mul(&self.along[k])));
                 self.target.at(&p, None)
             }
         }
@@ -151,7 +151,7 @@ pub(crate) fn det<A: Arith>(e: &Ellipse) -> A {
 
 /// M·u with M exact.
 pub(crate) fn mat_vec<A: Arith>(m: &[[f64; 2]; 2], u: &[A; 2]) -> [A; 2] {
-    [0, 1].map(|k| {
+    super::interval::pair(|k| {
         A::exact(m[k][0])
             .mul(&u[0])
             .add(&A::exact(m[k][1]).mul(&u[1]))
@@ -165,7 +165,7 @@ pub(crate) fn cross<A: Arith>(a: &[A; 2], b: &[A; 2]) -> A {
 
 /// p − q of two exact points, enclosed.
 pub(crate) fn sub_points<A: Arith>(p: [f64; 2], q: [f64; 2]) -> [A; 2] {
-    [0, 1].map(|k| A::exact(p[k]).sub(&A::exact(q[k])))
+    super::interval::pair(|k| A::exact(p[k]).sub(&A::exact(q[k])))
 }
 
 /// Q − P of a segment, enclosed.
