@@ -3,7 +3,7 @@
 //! arithmetic on enclosures of the sub-arcs' exact end points (proofs/enclosures.md §4–§5).
 
 use super::elementary::atan;
-use super::interval::Arith;
+use super::interval::{Arith, pair};
 use super::vertices::{ParamCounters, chart, cross, det, mat_vec, sub_points, tighten, unit_on};
 use crate::arrangement::Placement;
 use crate::coverage::{Label, Partition};
@@ -234,7 +234,7 @@ pub fn read_sub_arcs<A: Arith>(p: &Partition, q: &[A]) -> Vec<bool> {
 /// P + s·(Q − P) for s in `s`.
 fn segment_point<A: Arith>(seg: &crate::kernel::Segment, s: &A) -> [A; 2] {
     let f = sub_points::<A>(seg.end(), seg.start());
-    super::interval::pair(|k| A::exact(seg.start()[k]).add(&s.mul(&f[k])))
+    pair(|k| A::exact(seg.start()[k]).add(&s.mul(&f[k])))
 }
 
 /// An end point on the binary64 path: φ and u on an ellipse, an s interval on a segment.
@@ -426,7 +426,7 @@ pub fn areas<A: Arith>(
             }
             (Curve::Segment(_), Some(EdgeEnds::Piece { points })) => {
                 let o = about(l);
-                let rel = |q: &[A; 2]| super::interval::pair(|k| q[k].sub(&A::exact(o[k])));
+                let rel = |q: &[A; 2]| pair(|k| q[k].sub(&A::exact(o[k])));
                 [
                     cross(&rel(&points[0]), &rel(&points[1])).scale(0.5),
                     A::exact(0.0),

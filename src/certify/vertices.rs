@@ -5,7 +5,7 @@
 //! proofs/enclosures.md §3.
 
 use super::ball::Ball;
-use super::interval::Arith;
+use super::interval::{Arith, pair};
 use crate::kernel::{Curve, Ellipse, Param, Segment};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -38,7 +38,8 @@ pub(crate) fn unit_on<A: Arith>(on: &Ellipse, from: [f64; 2], x: &[A; 2]) -> [A;
     let m = on.matrix();
     let adj = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
     let det = det::<A>(on);
-    mat_vec(&adj, &d).map(|v| v.div(&det))
+    let v = mat_vec(&adj, &d);
+    pair(|k| v[k].div(&det))
 }
 
 /// Enclosures this wide (absolute, in key or s units) or less are used as they are.
@@ -133,12 +134,12 @@ impl<'a, A: Arith> Form<'a, A> {
                 let den = one.add(&w2);
                 let u = [one.sub(&w2).scale(sign), w.scale(2.0)];
                 let mu = mat_vec(&a.matrix(), &u);
-                let xh = super::interval::pair(|k| g[k].mul(&den).add(&mu[k]));
+                let xh = pair(|k| g[k].mul(&den).add(&mu[k]));
                 self.target.at(&xh, Some(&den))
             }
             Curve::Segment(_) => {
                 let sx = A::exact(x);
-                let p = super::interval::pair(|k| g[k].add(&sx.mul(&self.along[k])));
+                let p = pair(|k| g[k].add(&sx.mul(&self.along[k])));
                 self.target.at(&p, None)
             }
         }
@@ -169,7 +170,7 @@ pub(crate) fn det<A: Arith>(e: &Ellipse) -> A {
 
 /// M·u with M exact.
 pub(crate) fn mat_vec<A: Arith>(m: &[[f64; 2]; 2], u: &[A; 2]) -> [A; 2] {
-    super::interval::pair(|k| {
+    pair(|k| {
         A::exact(m[k][0])
             .mul(&u[0])
             .add(&A::exact(m[k][1]).mul(&u[1]))
@@ -183,7 +184,7 @@ pub(crate) fn cross<A: Arith>(a: &[A; 2], b: &[A; 2]) -> A {
 
 /// p − q of two exact points, enclosed.
 pub(crate) fn sub_points<A: Arith>(p: [f64; 2], q: [f64; 2]) -> [A; 2] {
-    super::interval::pair(|k| A::exact(p[k]).sub(&A::exact(q[k])))
+    pair(|k| A::exact(p[k]).sub(&A::exact(q[k])))
 }
 
 /// Q − P of a segment, enclosed.
