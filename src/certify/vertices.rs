@@ -5,7 +5,7 @@
 //! proofs/enclosures.md §3.
 
 use super::ball::Ball;
-use super::interval::Arith;
+use super::interval::{Arith, pair};
 use crate::kernel::{Curve, Ellipse, Param, Segment};
 use std::sync::atomic::{AtomicU64, Ordering};
 
@@ -18,17 +18,36 @@ pub struct ParamCounters {
     pub sign: AtomicU64,
     /// The sign test failed (tangency, or too shallow a crossing): the exact root isolation.
     pub exact: AtomicU64,
+    /// Derived from the point enclosed on the other ellipse through the vertex ([`unit_on`]).
+    pub derived: AtomicU64,
 }
 
 impl ParamCounters {
-    /// `(tight, sign, exact)`.
-    pub fn get(&self) -> [u64; 3] {
-        [&self.tight, &self.sign, &self.exact].map(|c| c.load(Ordering::Relaxed))
+    /// `(tight, sign, exact, derived)`.
+    pub fn get(&self) -> [u64; 4] {
+        [&self.tight, &self.sign, &self.exact, &self.derived].map(|c| c.load(Ordering::Relaxed))
     }
+}
+
+/// u = M⁻¹(X − c) on ellipse `on` (centre c, matrix M) at the point X = `from` + `x`, `x`
+/// enclosed: an enclosure of (cos φ, sin φ) at X's parameter when X lies on `on`, as
+/// adj(M)·((from − c) + x)/det M (proofs/enclosures.md §3).
+pub(crate) fn unit_on<A: Arith>(on: &Ellipse, from: [f64; 2], x: &[A; 2]) -> [A; 2] {
+    let g = sub_points::<A>(from, on.center());
+    let d = [g[0].add(&x[0]), g[1].add(&x[1])];
+    let m = on.matrix();
+    let adj = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
+    let det = det::<A>(on);
+    let v = mat_vec(&adj, &d);
+    pair(|k| v[k].div(&det))
 }
 
 /// Enclosures this wide (absolute, in key or s units) or less are used as they are.
 const TIGHT: f64 = 16.0 * f64::EPSILON;
+/// The sign test's first half-width about the guess. Within 2ε of a root the form's value is
+/// mostly at the ball's rounding level (70 % of first tries failed at 100 agents); at 8ε
+/// nine in ten succeed, and the interval, 16ε, is what the retries reached before.
+const FIRST_STEP: f64 = 8.0 * f64::EPSILON;
 
 /// The sign of the implicit form of `other` at the point of `on` at key (ellipse) or s
 /// (segment) `x`, an `f64` read exactly; `None` when the interval evaluation cannot tell.
@@ -115,12 +134,12 @@ impl<'a, A: Arith> Form<'a, A> {
                 let den = one.add(&w2);
                 let u = [one.sub(&w2).scale(sign), w.scale(2.0)];
                 let mu = mat_vec(&a.matrix(), &u);
-                let xh = [0, 1].map(|k| g[k].mul(&den).add(&mu[k]));
+                let xh = pair(|k| g[k].mul(&den).add(&mu[k]));
                 self.target.at(&xh, Some(&den))
             }
             Curve::Segment(_) => {
                 let sx = A::exact(x);
-                let p = [0, 1].map(|k| g[k].add(&sx.mul(&self.along[k])));
+                let p = pair(|k| g[k].add(&sx.mul(&self.along[k])));
                 self.target.at(&p, None)
             }
         }
@@ -151,7 +170,7 @@ pub(crate) fn det<A: Arith>(e: &Ellipse) -> A {
 
 /// M·u with M exact.
 pub(crate) fn mat_vec<A: Arith>(m: &[[f64; 2]; 2], u: &[A; 2]) -> [A; 2] {
-    [0, 1].map(|k| {
+    pair(|k| {
         A::exact(m[k][0])
             .mul(&u[0])
             .add(&A::exact(m[k][1]).mul(&u[1]))
@@ -165,7 +184,7 @@ pub(crate) fn cross<A: Arith>(a: &[A; 2], b: &[A; 2]) -> A {
 
 /// p − q of two exact points, enclosed.
 pub(crate) fn sub_points<A: Arith>(p: [f64; 2], q: [f64; 2]) -> [A; 2] {
-    [0, 1].map(|k| A::exact(p[k]).sub(&A::exact(q[k])))
+    pair(|k| A::exact(p[k]).sub(&A::exact(q[k])))
 }
 
 /// Q − P of a segment, enclosed.
@@ -198,7 +217,7 @@ pub fn tighten(p: &Param, guess: f64, counters: &ParamCounters) -> (f64, f64) {
     };
     let form = Form::new(&on, &other);
     let sign = |x: f64| sign_at(&form, x);
-    let mut step = 2.0 * f64::EPSILON;
+    let mut step = FIRST_STEP;
     for _ in 0..16 {
         let (a, b) = ((g - step).max(lo), (g + step).min(hi));
         // b is tried only when a's sign is certified.
@@ -273,6 +292,26 @@ mod tests {
             assert!(hi - lo <= 64.0 * f64::EPSILON, "{lo} {hi}");
         }
         assert_eq!(signs, 2);
+    }
+
+    #[test]
+    fn unit_on_the_other_circle_contains_the_common_point() {
+        // The unit circle at 0 and at (1, 0) meet at (1/2, ±√3/2): u = (−1/2, ±√3/2) on the second.
+        let a = Ellipse::from_axes([0.0, 0.0], 1.0, 1.0, 0.0).unwrap();
+        let b = Ellipse::from_axes([1.0, 0.0], 1.0, 1.0, 0.0).unwrap();
+        let (keys, _) = tightened_against(1.0, 1.0);
+        for (key, (lo, hi)) in keys {
+            let ua = crate::certify::areas::unit_of_keys::<Ball>(lo, hi);
+            let ub = unit_on(&b, a.center(), &mat_vec(&a.matrix(), &ua));
+            assert!(ub[0].lo() <= -0.5 && -0.5 <= ub[0].hi(), "{ub:?}");
+            let s = ub[1].square();
+            assert!(
+                s.lo() <= 0.75
+                    && 0.75 <= s.hi()
+                    && (ub[1].lo() + ub[1].hi()).signum() == key.signum()
+            );
+            assert!(ub.iter().all(|x| x.width() < 64.0 * f64::EPSILON), "{ub:?}");
+        }
     }
 
     #[test]
