@@ -211,7 +211,7 @@ fn key_of_unit([c, s]: [f64; 2]) -> f64 {
 
 /// The sub-arcs the areas and the gradient read: those with different labels on their two
 /// sides, and those of an agent's own curve across which its quality may gain
-/// ([`super::gradient::sub_arc_gain`]). The rest need no end points.
+/// (`gradient::sub_arc_gain`). The rest need no end points.
 pub fn read_sub_arcs<A: Arith>(p: &Partition, q: &[A]) -> Vec<bool> {
     let arr = &p.arrangement;
     let mut agent_of_curve = vec![None; arr.curves.len()];
@@ -288,7 +288,7 @@ const DERIVED_WIDTH: f64 = 64.0 * f64::EPSILON;
 /// The binary64 path, for the sub-arcs marked in `read` (`None` for the others): the kernel's
 /// key enclosures tightened by [`tighten`]; at a vertex of exactly two ellipses only on the
 /// first to reach it (the smaller; curves go by size), the other's u then derived from the
-/// enclosed point by [`vertices::unit_on`](super::vertices::unit_on) and its φ by
+/// enclosed point by `vertices::unit_on` and its φ by
 /// `angle_of_unit` (proofs/enclosures.md §3).
 pub fn edge_ends<A: Arith>(
     p: &Partition,

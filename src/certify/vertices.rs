@@ -18,7 +18,7 @@ pub struct ParamCounters {
     pub sign: AtomicU64,
     /// The sign test failed (tangency, or too shallow a crossing): the exact root isolation.
     pub exact: AtomicU64,
-    /// Derived from the point enclosed on the other ellipse through the vertex ([`unit_on`]).
+    /// Derived from the point enclosed on the other ellipse through the vertex (`unit_on`).
     pub derived: AtomicU64,
 }
 
