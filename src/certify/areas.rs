@@ -7,7 +7,7 @@ use super::interval::{Arith, pair};
 use super::vertices::{ParamCounters, chart, cross, det, mat_vec, sub_points, tighten, unit_on};
 use crate::arrangement::Placement;
 use crate::coverage::{Label, Partition};
-use crate::kernel::{Curve, Param};
+use crate::kernel::{Curve, Param, key_of_unit};
 use rug::Rational;
 use std::sync::atomic::Ordering;
 
@@ -112,7 +112,7 @@ fn edge_ends_with<A: Arith, P: Clone>(
             continue;
         };
         let closed = arr.edges[first].from.is_none();
-        if !read[first] && curve.edges.iter().all(|&e| !read[e]) {
+        if !curve.edges.iter().any(|&e| read[e]) {
             continue;
         }
         if closed {
@@ -197,36 +197,20 @@ fn edge_ends_with<A: Arith, P: Clone>(
     out
 }
 
-/// The key of the point (c, s) of the unit circle, in `f64`: s/(1 + c) where c ≥ 0, else
-/// ±2 − s/(1 − c) (tan(φ/2) and cot(φ/2) with denominators ≥ 1): a guess a few ulps from the
-/// key of `f64`-accurate (cos φ, sin φ), closer than tan(φ/2) of a rounded φ.
-fn key_of_unit([c, s]: [f64; 2]) -> f64 {
-    if c >= 0.0 {
-        s / (1.0 + c)
-    } else {
-        let w = s / (1.0 - c);
-        if s >= 0.0 { 2.0 - w } else { -2.0 - w }
-    }
-}
-
 /// The sub-arcs the areas and the gradient read: those with different labels on their two
 /// sides, and those of an agent's own curve across which its quality may gain
 /// (`gradient::sub_arc_gain`). The rest need no end points.
 pub fn read_sub_arcs<A: Arith>(p: &Partition, q: &[A]) -> Vec<bool> {
     let arr = &p.arrangement;
-    let mut agent_of_curve = vec![None; arr.curves.len()];
-    for (i, c) in p.curve_of_agent.iter().enumerate() {
-        if let Some(c) = *c {
-            agent_of_curve[c] = Some(i);
-        }
-    }
     (0..arr.edges.len())
         .map(|e| {
             let [l, r] = p.sides[e];
+            let ed = &arr.edges[e];
+            // The gradient reads only curves with one owner (identical footprints: not certified).
             l != r
-                || (arr.edges[e].placement == Placement::Inside
-                    && agent_of_curve[arr.edges[e].curve]
-                        .is_some_and(|i| super::gradient::sub_arc_gain(p, q, i, e).hi() > 0.0))
+                || (ed.placement == Placement::Inside
+                    && matches!(arr.curves[ed.curve].owners[..],
+                        [i] if super::gradient::sub_arc_gain(p, q, i, e).hi() > 0.0))
         })
         .collect()
 }

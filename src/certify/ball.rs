@@ -38,6 +38,16 @@ pub(crate) fn up(x: f64) -> f64 {
     }
 }
 
+/// A binary64 point v of [lo, hi] and r ≥ |x − v| for every x in it (r = 0 when lo = hi): the
+/// midpoint, hi − v and v − lo each rounded to nearest, so one step up bounds the exact one.
+pub(crate) fn midpoint_radius(lo: f64, hi: f64) -> (f64, f64) {
+    if lo == hi {
+        return (lo, 0.0);
+    }
+    let v = lo + 0.5 * (hi - lo);
+    (v, up(hi - v).max(up(v - lo)))
+}
+
 #[inline]
 fn down(x: f64) -> f64 {
     x.next_down()
@@ -138,12 +148,12 @@ impl Arith for Ball {
     }
     #[inline]
     fn between(lo: f64, hi: f64) -> Self {
-        if lo == hi {
-            return Ball::exact(lo);
+        let (v, r) = midpoint_radius(lo, hi);
+        if r == 0.0 {
+            Ball::exact(v)
+        } else {
+            Ball::of(v, r)
         }
-        let v = lo + 0.5 * (hi - lo);
-        // hi − v and v − lo rounded up bound the exact distances.
-        Ball::of(v, up(hi - v).max(up(v - lo)))
     }
     #[inline]
     fn lo(&self) -> f64 {

@@ -3,7 +3,7 @@
 //! Machin's formula. Every remainder is added to the interval as `widen`, so the containment
 //! property carries over (proofs/enclosures.md §2).
 
-use super::ball::up;
+use super::ball::{midpoint_radius, up};
 use super::big::Big;
 use super::interval::{Arith, Iv};
 use crate::kernel::{rational_to_f64_down, rational_to_f64_up};
@@ -188,15 +188,9 @@ fn widened<A: Arith>(x: A, e: f64) -> A {
 }
 
 /// A binary64 point t₀ of an enclosure and w ≥ |T − t₀| for every member T (w = 0 for a
-/// point); `None` when the bounds are not finite.
+/// point; [`midpoint_radius`]); `None` when the bounds are not finite.
 fn center<A: Arith>(t: &A) -> Option<(f64, f64)> {
-    let (lo, hi) = (t.lo(), t.hi());
-    if lo == hi {
-        return Some((lo, 0.0));
-    }
-    let m = lo + 0.5 * (hi - lo);
-    // Each difference is rounded to nearest, so one step up bounds the exact one.
-    let w = up((hi - m).max(m - lo));
+    let (m, w) = midpoint_radius(t.lo(), t.hi());
     w.is_finite().then_some((m, w))
 }
 

@@ -6,7 +6,7 @@
 
 use super::areas::{Areas, EdgeEnds};
 use super::elementary::{sin_cos, tan};
-use super::interval::Arith;
+use super::interval::{Arith, pair};
 use crate::arrangement::Placement;
 use crate::coverage::gradient::AppearingSegment;
 use crate::coverage::{AgentLimits, AgentState, Partition, Swarm};
@@ -54,7 +54,7 @@ fn fluxes<A: Arith>(s: &AgentState, r: f64, m: &[[f64; 2]; 2], i: &[A; 5]) -> [A
     let gb = z.mul(&tan_root).sub(&A::exact(r));
     let jmr = [[m[1][1], -m[1][0]], [-m[0][1], m[0][0]]].map(|r| r.map(A::exact));
     // ωᵀJ and ω⊥ᵀJ.
-    let times_j = |v0: &A, v1: &A| [0, 1].map(|j| v0.mul(&jmr[0][j]).add(&v1.mul(&jmr[1][j])));
+    let times_j = |v0: &A, v1: &A| pair(|j| v0.mul(&jmr[0][j]).add(&v1.mul(&jmr[1][j])));
     let (wj, pj) = (times_j(&cos, &sin), times_j(&sin.neg(), &cos));
     let dot = |v: &[A; 2]| v[0].mul(&i[0]).add(&v[1].mul(&i[1]));
     let (a_w, a_p) = (dot(&wj), dot(&pj));

@@ -34,11 +34,9 @@ impl ParamCounters {
 /// adj(M)·((from − c) + x)/det M (proofs/enclosures.md §3).
 pub(crate) fn unit_on<A: Arith>(on: &Ellipse, from: [f64; 2], x: &[A; 2]) -> [A; 2] {
     let g = sub_points::<A>(from, on.center());
-    let d = [g[0].add(&x[0]), g[1].add(&x[1])];
-    let m = on.matrix();
-    let adj = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
+    let d = pair(|k| g[k].add(&x[k]));
     let det = det::<A>(on);
-    let v = mat_vec(&adj, &d);
+    let v = mat_vec(&adjugate(&on.matrix()), &d);
     pair(|k| v[k].div(&det))
 }
 
@@ -101,8 +99,7 @@ impl<'a, A: Arith> Form<'a, A> {
         };
         let (to, target) = match other {
             Curve::Ellipse(b) => {
-                let m = b.matrix();
-                let adj = [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]];
+                let adj = adjugate(&b.matrix());
                 (b.center(), Target::Ellipse { adj, det: det(b) })
             }
             Curve::Segment(t) => (
@@ -158,6 +155,11 @@ impl<A: Arith> Target<A> {
             Target::Segment { direction } => cross(direction, x),
         }
     }
+}
+
+/// adj M = det M · M⁻¹, exact (entries negated or moved).
+fn adjugate(m: &[[f64; 2]; 2]) -> [[f64; 2]; 2] {
+    [[m[1][1], -m[0][1]], [-m[1][0], m[0][0]]]
 }
 
 /// det M of an ellipse, enclosed.

@@ -56,6 +56,7 @@ pub use orientation::{Heading, HorizontalTangents};
 pub use param::{Param, angle_to_key, key_to_angle};
 pub(crate) use param::{rational_to_f64_down, rational_to_f64_up};
 pub use refine::RefinedParam;
+pub(crate) use refine::key_of_unit;
 pub use traits::{ConicKernel, KernelInfo};
 
 use counters::AtomicCounters;

@@ -152,7 +152,17 @@ const TIGHT: f64 = 8.0 * f64::EPSILON;
 /// on the right half; on the left |t| > 1 and κ = ±2 − 1/t with 1/t = u_y/(|u| − u_x), free of
 /// cancellation on either half (κ(π) = 2).
 fn key_of_direction(u: [f64; 2]) -> f64 {
-    let r = u[0].hypot(u[1]);
+    key_of_scaled(u, u[0].hypot(u[1]))
+}
+
+/// The key of a unit vector u = (cos φ, sin φ) (|u| = 1 taken as given: `key_of_direction`
+/// without the norm).
+pub(crate) fn key_of_unit(u: [f64; 2]) -> f64 {
+    key_of_scaled(u, 1.0)
+}
+
+/// The key of u given its norm r.
+fn key_of_scaled(u: [f64; 2], r: f64) -> f64 {
     if u[0] >= 0.0 {
         u[1] / (r + u[0])
     } else {
