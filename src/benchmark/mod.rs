@@ -84,18 +84,8 @@ pub struct Report {
 
 /// The median of `reps` timings of `f` (at least one run, and at least `min_seconds` in all).
 pub fn median_seconds(reps: usize, min_seconds: f64, mut f: impl FnMut()) -> f64 {
-    let mut times = Vec::new();
-    let start = Instant::now();
-    while times.len() < reps.max(1) || start.elapsed().as_secs_f64() < min_seconds {
-        let t = Instant::now();
-        f();
-        times.push(t.elapsed().as_secs_f64());
-        if times.len() >= 10_000 {
-            break;
-        }
-    }
-    times.sort_by(f64::total_cmp);
-    times[times.len() / 2]
+    let [m] = medians(reps, min_seconds, [&mut f]);
+    m
 }
 
 /// The medians of `reps` timings each of `f` and `g`, run alternately (at least once each and
@@ -106,13 +96,23 @@ pub fn median_seconds_alternated(
     mut f: impl FnMut(),
     mut g: impl FnMut(),
 ) -> [f64; 2] {
-    let mut times = [Vec::new(), Vec::new()];
+    medians(reps, min_seconds, [&mut f, &mut g])
+}
+
+/// The median time of each of `runs`, run in turn `reps` times (at least once, and for at least
+/// `min_seconds` in all, at most 10 000 rounds).
+fn medians<const N: usize>(
+    reps: usize,
+    min_seconds: f64,
+    mut runs: [&mut dyn FnMut(); N],
+) -> [f64; N] {
+    let mut times: [Vec<f64>; N] = std::array::from_fn(|_| Vec::new());
     let start = Instant::now();
     while times[0].len() < reps.max(1) || start.elapsed().as_secs_f64() < min_seconds {
-        for (k, run) in [&mut f as &mut dyn FnMut(), &mut g].into_iter().enumerate() {
-            let t = Instant::now();
+        for (run, t) in runs.iter_mut().zip(&mut times) {
+            let s = Instant::now();
             run();
-            times[k].push(t.elapsed().as_secs_f64());
+            t.push(s.elapsed().as_secs_f64());
         }
         if times[0].len() >= 10_000 {
             break;
