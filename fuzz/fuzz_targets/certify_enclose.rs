@@ -42,33 +42,23 @@ fuzz_target!(|data: &[u8]| {
         );
     }
     let h = h.expect("a uniform density");
-    let hb = e.h.expect("certified");
-    assert!(
-        contains(hb, &h),
-        "H {hb:?} ∌ [{}, {}]\n{}",
-        h.lo(),
-        h.hi(),
-        show()
-    );
-    for (i, (b, x)) in e.cell_area.iter().zip(&a.cells).enumerate() {
+    let cells = (e.cell_area.iter().zip(&a.cells).enumerate())
+        .map(|(i, (b, x))| (format!("|W_{i}|"), *b, x));
+    let commons = (e.common_area.iter().zip(&a.commons).enumerate())
+        .map(|(k, (b, x))| (format!("common {k}"), *b, x));
+    let all = [
+        ("H".to_string(), e.h.expect("certified"), &h),
+        ("|O|".to_string(), e.neutral_area, &a.neutral),
+    ];
+    for (what, b, x) in all.into_iter().chain(cells).chain(commons) {
         assert!(
-            contains(*b, x),
-            "|W_{i}| {b:?} ∌ [{}, {}]\n{}",
+            contains(b, x),
+            "{what}: {b:?} ∌ [{}, {}]\n{}",
             x.lo(),
             x.hi(),
             show()
         );
     }
-    for (k, (b, x)) in e.common_area.iter().zip(&a.commons).enumerate() {
-        assert!(
-            contains(*b, x),
-            "common {k} {b:?} ∌ [{}, {}]\n{}",
-            x.lo(),
-            x.hi(),
-            show()
-        );
-    }
-    assert!(contains(e.neutral_area, &a.neutral), "|O|\n{}", show());
     for g in e.gradient.iter().flatten() {
         for [lo, hi] in g.right.iter().chain(&g.left) {
             assert!(lo <= hi, "gradient [{lo}, {hi}]\n{}", show());
